@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.20)
+
+project(geoskel VERSION 0.1.0 DESCRIPTION "Skeletal curves from 3D scattered data" LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(GEOSKEL_TOP_LEVEL ON)
+else()
+  set(GEOSKEL_TOP_LEVEL OFF)
+endif()
+
+option(GEOSKEL_BUILD_TESTS "Build the GoogleTest suite" ${GEOSKEL_TOP_LEVEL})
+option(GEOSKEL_BUILD_BENCH "Build the benchmarks under bench/" ${GEOSKEL_TOP_LEVEL})
+option(GEOSKEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(nanoflann REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# Warnings are set per target so that a consumer of the library never inherits them.
+add_library(geoskel_warnings INTERFACE)
+target_compile_options(geoskel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                  -Wno-sign-conversion)
+
+if(GEOSKEL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(include/geoskel/version.hpp.in ${PROJECT_BINARY_DIR}/include/geoskel/version.hpp @ONLY)
+
+# One folder a pipeline stage; see docs/ and include/geoskel/ for the order.
+set(GEOSKEL_STAGES read neighborhood geodesic source levels sections link refine write pipeline)
+set(GEOSKEL_SOURCES)
+foreach(stage IN LISTS GEOSKEL_STAGES)
+  file(GLOB stage_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${stage}/*.cpp)
+  list(APPEND GEOSKEL_SOURCES ${stage_sources})
+endforeach()
+
+add_library(geoskel ${GEOSKEL_SOURCES})
+add_library(geoskel::geoskel ALIAS geoskel)
+target_include_directories(geoskel
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(geoskel PRIVATE nanoflann::nanoflann OpenMP::OpenMP_CXX geoskel_warnings)
+
+file(GLOB GEOSKEL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
+add_executable(geoskel_cli ${GEOSKEL_CLI_SOURCES})
+set_target_properties(geoskel_cli PROPERTIES OUTPUT_NAME geoskel RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(geoskel_cli PRIVATE geoskel CLI11::CLI11 OpenMP::OpenMP_CXX geoskel_warnings)
+
+if(GEOSKEL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(GEOSKEL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,29 @@
+// geoskel's command line: a thin layer that parses options and calls the library.
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "exit_codes.hpp"
+#include "extract_command.hpp"
+#include "geoskel/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "geoskel: skeletal curves (a tree of 3D curves with radii) from 3D scattered data,\n"
+      "after Verroust & Lazarus, \"Extracting skeletal curves from 3D scattered data\" (1999)."};
+  app.name("geoskel");
+  app.set_version_flag("--version", std::string("geoskel ") + geoskel::kVersion);
+  app.require_subcommand(1);
+  geoskel::cli::ExtractOptions extract;
+  CLI::App* extract_command = geoskel::cli::add_extract_command(app, extract);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "geoskel: " << e.what() << " (see geoskel --help)\n";
+    return geoskel::cli::kExitUsage;
+  }
+  if (extract_command->parsed()) return geoskel::cli::run_extract_command(extract);
+  return geoskel::cli::kExitUsage;
+}

@@ -1,0 +1,20 @@
+#pragma once
+
+// The whole public API, in pipeline order.
+#include "geoskel/error.hpp"
+#include "geoskel/extract_skeleton.hpp"
+#include "geoskel/geodesic_field.hpp"
+#include "geoskel/level_sets.hpp"
+#include "geoskel/link_sections.hpp"
+#include "geoskel/neighborhood_graph.hpp"
+#include "geoskel/params.hpp"
+#include "geoskel/point_cloud.hpp"
+#include "geoskel/read.hpp"
+#include "geoskel/refine_skeleton.hpp"
+#include "geoskel/result.hpp"
+#include "geoskel/sections.hpp"
+#include "geoskel/skeleton.hpp"
+#include "geoskel/source.hpp"
+#include "geoskel/vec3.hpp"
+#include "geoskel/version.hpp"
+#include "geoskel/write.hpp"

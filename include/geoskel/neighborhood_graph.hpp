@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geoskel/point_cloud.hpp"
+
+namespace geoskel {
+
+/// The neighborhood graph N(X, n) of paper §3: vertex i is input point i, and (i, j) is an
+/// edge when j is among the n nearest points of i or i among the n nearest of j. Stored
+/// symmetric in compressed sparse rows: the neighbours of i are
+/// targets[offsets[i] .. offsets[i + 1]), sorted by index, each with its Euclidean length.
+struct NeighborhoodGraph {
+  int neighbor_count = 0;              ///< n as used
+  std::vector<std::uint32_t> offsets;  ///< size vertex_count() + 1
+  std::vector<std::uint32_t> targets;  ///< size 2 * edge count
+  std::vector<float> lengths;          ///< parallel to targets, cloud units
+
+  std::size_t vertex_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+  std::size_t edge_count() const { return targets.size() / 2; }
+};
+
+/// Builds N(X, n). With neighbor_count == 0, chooses n: the smallest n from
+/// min_neighbor_count up to max_neighbor_count (both clamped to size - 1) that reaches the
+/// fewest connected components that max_neighbor_count reaches (a cloud that is connected at
+/// the floor gets the floor; one connected only at 14 gets 14). Uses one k-d tree, queried in
+/// parallel; the result does not depend on the thread count. Throws Error(kBadGeometry) with fewer
+/// than neighbor_count + 1 points.
+NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
+                                           int min_neighbor_count, int max_neighbor_count);
+
+/// Mean length of the graph's edges (0 for a graph without edges).
+double mean_edge_length(const NeighborhoodGraph& graph);
+
+/// Connected components of a graph, labelled 0.. in order of their smallest vertex.
+struct GraphComponents {
+  std::vector<std::uint32_t> label;  ///< per vertex
+  std::vector<std::uint32_t> size;   ///< per component: number of vertices
+  std::size_t count() const { return size.size(); }
+};
+
+GraphComponents find_connected_components(const NeighborhoodGraph& graph);
+
+}  // namespace geoskel

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "geoskel/vec3.hpp"
+
+namespace geoskel {
+
+/// How the source point x_s of each connected component is chosen (paper §3).
+struct SourceSpec {
+  enum class Kind {
+    kAuto,        ///< the paper's heuristic: farthest point (graph distance) from the first point
+    kIndex,       ///< a given input index
+    kExtreme,     ///< lowest or highest coordinate along an axis (a tree's base: lowest-z)
+    kCoordinate,  ///< the input point nearest to a given coordinate (a vessel inlet)
+  };
+  Kind kind = Kind::kAuto;
+  std::uint32_t index = 0;  ///< kIndex
+  int axis = 2;             ///< kExtreme: 0 = x, 1 = y, 2 = z
+  bool highest = false;     ///< kExtreme: true picks the largest coordinate
+  Vec3 coordinate;          ///< kCoordinate
+};
+
+/// Parses "auto", "N" (an index), "lowest-x|y|z", "highest-x|y|z" or "x,y,z".
+/// Throws Error(kBadParams) on anything else.
+SourceSpec parse_source(const std::string& text);
+/// The inverse of parse_source, for reports: the same strings it accepts.
+std::string to_string(const SourceSpec& source);
+
+/// How a level set S_i is split into sections (paper §4).
+enum class SectionRule {
+  /// Components of the band of the neighborhood graph around the level: vertices within
+  /// cut_factor local edge lengths (in distance) of d_i, joined by the graph's edges. The band
+  /// is a strip of the surface, connected along a ring even where the cut itself is jagged.
+  kBand,
+  /// The paper's literal rule: the 2-nearest-neighbour graph of the crossings, edges longer
+  /// than cut_factor times the median second-neighbour distance removed. Kept for comparison:
+  /// crossings bunch beside graph vertices, so the median measures the bunch and rings shatter.
+  kPaper,
+  /// Crossings closer than cut_factor times the length of the graph edge they lie on are
+  /// joined: the scale is the sampling distance of the neighborhood graph, not the bunch.
+  kRadius,
+  /// Crossings whose graph edges share an endpoint are joined: the level set's connectivity as
+  /// the neighborhood graph has it; cut_factor is not used.
+  kSharedVertex,
+};
+
+/// Parses "paper" or "radius"; throws Error(kBadParams) on anything else.
+SectionRule parse_section_rule(const std::string& text);
+std::string to_string(SectionRule rule);
+
+/// Every parameter of extract_skeleton. The default-constructed value is the documented
+/// default: the command line's --help and the JSON report read their defaults from here.
+struct Params {
+  /// n in the paper: order of the neighborhood graph N(X, n). 0 chooses it: the smallest n
+  /// from min_neighbor_count up that reaches the fewest connected components seen at
+  /// max_neighbor_count.
+  int neighbor_count = 0;
+  /// Floor of the automatic choice of n. The paper's smallest n (5) connects a uniform sample
+  /// but leaves its graph distance so jagged that level sets break into arcs; 10 (the paper's
+  /// own value for planar scans) gives one section per ring on synthetic tubes from 3k to 300k
+  /// points (see README, "Choosing n").
+  int min_neighbor_count = 10;
+  /// Cap for the automatic choice of n.
+  int max_neighbor_count = 24;
+  /// k in the paper: number of level sets per component. 0 applies the paper's rule,
+  /// d_max divided by the mean edge length of the neighborhood graph.
+  int level_count = 0;
+  /// alpha and beta in the paper: the levels are spread uniformly over
+  /// [alpha * d_max, beta * d_max]. 0 <= alpha < beta <= 1.
+  double alpha = 0.03;
+  double beta = 0.97;
+  /// The source point x_s of each component.
+  SourceSpec source;
+  /// The rule that splits a level set into sections.
+  SectionRule section_rule = SectionRule::kBand;
+  /// The split's distance threshold, as a multiple of its scale (see SectionRule): for the
+  /// band, its half-width in local edge lengths.
+  double cut_factor = 2.0;
+  /// Leaf branches shorter than this many radii of the node they hang from are pruned.
+  /// 0 keeps every spur (the paper's raw output).
+  double spur_length = 2.0;
+  /// Worker threads; 0 uses every core. The output does not depend on it.
+  int threads = 0;
+};
+
+/// Throws Error(kBadParams) naming the first parameter out of its valid range.
+void validate(const Params& params);
+
+}  // namespace geoskel

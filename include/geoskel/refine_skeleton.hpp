@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geoskel/skeleton.hpp"
+
+namespace geoskel {
+
+/// Removes leaf branches (a chain from a tip up to the nearest branch node) shorter than
+/// `spur_length` times the radius of that branch node, repeatedly, until none is left. A branch
+/// node whose children are all short leaves keeps the longest, so a real fork of short tips
+/// is thinned, never erased. Returns, per old node, the index of the node that now stands for
+/// it (itself if kept, its nearest kept ancestor if pruned). Relative node order is kept.
+std::vector<std::int32_t> prune_spurs(Skeleton& skeleton, double spur_length);
+
+/// Reorders the nodes so that every parent comes before its children (breadth first from the
+/// roots, roots and children in their old order). Returns, per old node, its new index.
+std::vector<std::int32_t> order_parents_first(Skeleton& skeleton);
+
+/// Keeps the nodes with keep[i] true, in their order; a removed node's children hang from its
+/// nearest kept ancestor. Returns, per old node, the new index of itself or of that ancestor
+/// (-1 when no ancestor is kept).
+std::vector<std::int32_t> keep_nodes(Skeleton& skeleton, const std::vector<bool>& keep);
+
+}  // namespace geoskel

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geoskel/params.hpp"
+#include "geoskel/skeleton.hpp"
+
+namespace geoskel {
+
+/// Per input point, the decomposition behind the skeleton (the paper's Figures 4 and 6).
+struct PointLabels {
+  std::vector<double> distance;          ///< geodesic distance to its component's source
+  std::vector<std::int32_t> level;       ///< index of the last level d_i <= distance, -1 below d_0
+  std::vector<std::int32_t> node;        ///< skeleton node the point belongs to
+  std::vector<std::uint32_t> component;  ///< connected component of the neighborhood graph
+};
+
+/// Wall time of one stage of the pipeline.
+struct StageTiming {
+  std::string stage;
+  double seconds = 0.0;
+};
+
+/// Per connected component, the values the automatic choices settled on.
+struct ComponentReport {
+  std::uint32_t point_count = 0;
+  std::uint32_t source = 0;   ///< input index of x_s
+  double max_distance = 0.0;  ///< d_max
+  int level_count = 0;        ///< k as used
+  std::uint32_t node_count = 0;
+};
+
+/// Everything extract_skeleton produces.
+struct Result {
+  Skeleton skeleton;
+  PointLabels labels;
+  /// The parameters as used: neighbor_count is the n chosen, level_count the k of the largest
+  /// component (every component's own k is in `components`).
+  Params params;
+  std::vector<ComponentReport> components;
+  double mean_edge_length = 0.0;
+  std::vector<StageTiming> timings;
+};
+
+}  // namespace geoskel

@@ -1,0 +1,68 @@
+// Dijkstra's algorithm over the neighborhood graph (paper §3): the distance map and the
+// geodesic tree, from one source per connected component in a single run.
+
+#include <limits>
+#include <queue>
+#include <utility>
+
+#include "geoskel/error.hpp"
+#include "geoskel/geodesic_field.hpp"
+
+namespace geoskel {
+namespace {
+
+using QueueEntry = std::pair<double, std::uint32_t>;
+// std::greater on (distance, vertex) pops the nearest vertex first and, among equals, the
+// smallest index, which makes the settling order and hence the tree reproducible.
+using MinQueue = std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>>;
+
+std::vector<std::uint32_t> farthest_per_source(const GeodesicField& field,
+                                               const std::vector<std::uint32_t>& owner) {
+  std::vector<std::uint32_t> farthest(field.sources);
+  for (std::size_t v = 0; v < field.distance.size(); ++v) {
+    if (owner[v] == kNoVertex) continue;
+    std::uint32_t& best = farthest[owner[v]];
+    if (field.distance[v] > field.distance[best]) best = static_cast<std::uint32_t>(v);
+  }
+  return farthest;
+}
+
+}  // namespace
+
+GeodesicField compute_geodesic_field(const NeighborhoodGraph& graph,
+                                     const std::vector<std::uint32_t>& sources) {
+  const std::size_t count = graph.vertex_count();
+  GeodesicField field;
+  field.sources = sources;
+  field.distance.assign(count, std::numeric_limits<double>::infinity());
+  field.predecessor.assign(count, kNoVertex);
+  std::vector<std::uint32_t> owner(count, kNoVertex);  // which source's tree a vertex is in
+
+  MinQueue queue;
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    const std::uint32_t source = sources[s];
+    if (source >= count) throw Error(ErrorKind::kBadParams, "source index out of range");
+    field.distance[source] = 0.0;
+    owner[source] = static_cast<std::uint32_t>(s);
+    queue.emplace(0.0, source);
+  }
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > field.distance[u]) continue;  // a stale entry
+    for (std::uint32_t e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
+      const std::uint32_t v = graph.targets[e];
+      const double candidate = d + static_cast<double>(graph.lengths[e]);
+      if (candidate < field.distance[v]) {
+        field.distance[v] = candidate;
+        field.predecessor[v] = u;
+        owner[v] = owner[u];
+        queue.emplace(candidate, v);
+      }
+    }
+  }
+  field.farthest = farthest_per_source(field, owner);
+  return field;
+}
+
+}  // namespace geoskel

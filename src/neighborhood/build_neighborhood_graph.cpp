@@ -1,0 +1,142 @@
+// N(X, n) of paper §3 from the nearest-neighbour lists: symmetric, compact CSR; with an
+// automatic choice of n from connectivity.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "detail/union_find.hpp"
+#include "geoskel/error.hpp"
+#include "geoskel/neighborhood_graph.hpp"
+#include "neighborhood/nearest_neighbor_lists.hpp"
+
+namespace geoskel {
+namespace {
+
+// The first query asks for this many neighbours beyond the floor; only clouds still
+// disconnected then pay for a query at the cap.
+constexpr int kFirstQueryMargin = 2;
+
+/// Component counts of the graphs of order first..last, from one set of lists: adding the
+/// neighbours of rank r to a union-find turns the order r-1 graph into the order r graph.
+std::vector<std::size_t> component_counts_by_order(const detail::NearestNeighborLists& lists,
+                                                   std::size_t point_count, int last) {
+  detail::UnionFind sets(point_count);
+  std::size_t components = point_count;
+  std::vector<std::size_t> counts(static_cast<std::size_t>(last) + 1, point_count);
+  for (int rank = 0; rank < last; ++rank) {
+    for (std::size_t i = 0; i < point_count; ++i) {
+      const std::uint32_t j = lists.indices[i * lists.row_length + static_cast<std::size_t>(rank)];
+      if (sets.unite(static_cast<std::uint32_t>(i), j)) --components;
+    }
+    counts[static_cast<std::size_t>(rank) + 1] = components;
+  }
+  return counts;
+}
+
+int smallest_order_reaching(const std::vector<std::size_t>& counts, int first, std::size_t target) {
+  for (int n = first; n < static_cast<int>(counts.size()); ++n) {
+    if (counts[static_cast<std::size_t>(n)] <= target) return n;
+  }
+  return static_cast<int>(counts.size()) - 1;
+}
+
+/// Symmetric CSR of the order-n graph: row i holds the n nearest of i and every j that has i
+/// among its n nearest, sorted by index, without repeats.
+NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
+                                  const detail::NearestNeighborLists& lists, int n) {
+  const std::size_t count = cloud.size();
+  const auto order = static_cast<std::size_t>(n);
+  std::vector<std::uint32_t> degree(count, static_cast<std::uint32_t>(order));
+  for (std::size_t i = 0; i < count; ++i) {
+    for (std::size_t r = 0; r < order; ++r) ++degree[lists.indices[i * lists.row_length + r]];
+  }
+  std::vector<std::uint64_t> start(count + 1, 0);
+  for (std::size_t i = 0; i < count; ++i) start[i + 1] = start[i] + degree[i];
+  if (start[count] > 0xFFFFFFF0ull) {
+    throw Error(ErrorKind::kLimit, "neighborhood graph too large for 32-bit indices");
+  }
+  std::vector<std::uint32_t> raw(start[count]);
+  std::vector<std::uint64_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < count; ++i) {
+    for (std::size_t r = 0; r < order; ++r) {
+      const std::uint32_t j = lists.indices[i * lists.row_length + r];
+      raw[fill[i]++] = j;
+      raw[fill[j]++] = static_cast<std::uint32_t>(i);
+    }
+  }
+  // Sort and deduplicate each row in place, then compact.
+  std::vector<std::uint32_t> unique_degree(count);
+  const auto signed_count = static_cast<std::int64_t>(count);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    auto first = raw.begin() + static_cast<std::ptrdiff_t>(start[i]);
+    auto last = raw.begin() + static_cast<std::ptrdiff_t>(start[i + 1]);
+    std::sort(first, last);
+    unique_degree[i] = static_cast<std::uint32_t>(std::unique(first, last) - first);
+  }
+  NeighborhoodGraph graph;
+  graph.neighbor_count = n;
+  graph.offsets.assign(count + 1, 0);
+  for (std::size_t i = 0; i < count; ++i)
+    graph.offsets[i + 1] = graph.offsets[i] + unique_degree[i];
+  graph.targets.resize(graph.offsets[count]);
+  graph.lengths.resize(graph.offsets[count]);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    for (std::uint32_t e = 0; e < unique_degree[i]; ++e) {
+      const std::uint32_t j = raw[start[i] + e];
+      graph.targets[graph.offsets[i] + e] = j;
+      graph.lengths[graph.offsets[i] + e] =
+          static_cast<float>(distance(cloud.points[i], cloud.points[j]));
+    }
+  }
+  return graph;
+}
+
+}  // namespace
+
+NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
+                                           int min_neighbor_count, int max_neighbor_count) {
+  const std::size_t count = cloud.size();
+  if (count < 2) {
+    throw Error(ErrorKind::kBadGeometry,
+                "a neighborhood graph needs at least 2 points, got " + std::to_string(count));
+  }
+  const int largest_possible = static_cast<int>(std::min<std::size_t>(count - 1, 1u << 20));
+  if (neighbor_count > 0) {
+    if (neighbor_count > largest_possible) {
+      throw Error(ErrorKind::kBadGeometry,
+                  "--neighbors " + std::to_string(neighbor_count) + " needs at least " +
+                      std::to_string(neighbor_count + 1) + " points, got " + std::to_string(count));
+    }
+    const auto lists =
+        detail::find_nearest_neighbors(cloud, static_cast<std::size_t>(neighbor_count));
+    return symmetric_graph(cloud, lists, neighbor_count);
+  }
+  const int cap = std::max(1, std::min(max_neighbor_count, largest_possible));
+  const int first = std::max(1, std::min(min_neighbor_count, cap));
+  const int first_query = std::min(first + kFirstQueryMargin, cap);
+  auto lists = detail::find_nearest_neighbors(cloud, static_cast<std::size_t>(first_query));
+  auto counts = component_counts_by_order(lists, count, first_query);
+  int n = smallest_order_reaching(counts, first, 1);
+  if (counts[static_cast<std::size_t>(n)] > 1 && first_query < cap) {
+    lists = detail::find_nearest_neighbors(cloud, static_cast<std::size_t>(cap));
+    counts = component_counts_by_order(lists, count, cap);
+    n = smallest_order_reaching(counts, first, counts.back());
+  } else if (counts[static_cast<std::size_t>(n)] > 1) {
+    n = smallest_order_reaching(counts, first, counts.back());
+  }
+  return symmetric_graph(cloud, lists, n);
+}
+
+double mean_edge_length(const NeighborhoodGraph& graph) {
+  if (graph.lengths.empty()) return 0.0;
+  double sum = 0.0;
+  for (float length : graph.lengths) sum += length;
+  return sum / static_cast<double>(graph.lengths.size());
+}
+
+}  // namespace geoskel

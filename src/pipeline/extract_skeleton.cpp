@@ -1,0 +1,188 @@
+// The one entry point: runs the stages of the method in order and gathers the result.
+
+#include "geoskel/extract_skeleton.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <string>
+
+#include "detail/median.hpp"
+#include "geoskel/error.hpp"
+#include "geoskel/geodesic_field.hpp"
+#include "geoskel/level_sets.hpp"
+#include "geoskel/link_sections.hpp"
+#include "geoskel/neighborhood_graph.hpp"
+#include "geoskel/refine_skeleton.hpp"
+#include "geoskel/sections.hpp"
+#include "geoskel/source.hpp"
+#include "pipeline/label_points.hpp"
+
+namespace geoskel {
+namespace {
+
+/// Sets the OpenMP thread count for the duration of one call.
+class ThreadScope {
+ public:
+  explicit ThreadScope(int threads) : saved_(omp_get_max_threads()) {
+    if (threads > 0) omp_set_num_threads(threads);
+  }
+  ~ThreadScope() { omp_set_num_threads(saved_); }
+  ThreadScope(const ThreadScope&) = delete;
+  ThreadScope& operator=(const ThreadScope&) = delete;
+
+ private:
+  int saved_;
+};
+
+class StageClock {
+ public:
+  explicit StageClock(std::vector<StageTiming>& timings) : timings_(timings) {}
+  void done(const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    timings_.push_back({stage, std::chrono::duration<double>(now - last_).count()});
+    last_ = now;
+  }
+
+ private:
+  std::vector<StageTiming>& timings_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+void check_cloud(const PointCloud& cloud) {
+  if (cloud.empty()) throw Error(ErrorKind::kBadGeometry, "the point cloud is empty");
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!is_finite(cloud.points[i])) {
+      throw Error(ErrorKind::kBadGeometry,
+                  "point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+  for (const Vec3& p : cloud.points) {
+    if (!(p == cloud.points.front())) return;
+  }
+  throw Error(ErrorKind::kBadGeometry,
+              "all " + std::to_string(cloud.size()) + " points are identical");
+}
+
+/// A component too small or too flat in distance to have levels still gets one node, so no
+/// part of the input is dropped: its centroid, with the median spread as radius.
+SkeletonNode lone_node(const PointCloud& cloud, const GraphComponents& components,
+                       std::uint32_t component) {
+  SkeletonNode node;
+  Vec3 sum;
+  for (std::size_t v = 0; v < cloud.size(); ++v) {
+    if (components.label[v] == component) sum += cloud.points[v];
+  }
+  node.position = sum / static_cast<double>(components.size[component]);
+  std::vector<double> spread;
+  for (std::size_t v = 0; v < cloud.size(); ++v) {
+    if (components.label[v] == component)
+      spread.push_back(distance(cloud.points[v], node.position));
+  }
+  node.radius = detail::median_in_place(spread);
+  node.level = -1;
+  node.component = component;
+  return node;
+}
+
+std::vector<std::int32_t> compose(const std::vector<std::int32_t>& first,
+                                  const std::vector<std::int32_t>& second) {
+  std::vector<std::int32_t> out(first.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    out[i] = first[i] < 0 ? -1 : second[static_cast<std::size_t>(first[i])];
+  }
+  return out;
+}
+
+}  // namespace
+
+Result extract_skeleton(const PointCloud& cloud, const Params& params) {
+  validate(params);
+  check_cloud(cloud);
+  const ThreadScope threads(params.threads);
+  Result result;
+  result.params = params;
+  StageClock clock(result.timings);
+
+  const NeighborhoodGraph graph = build_neighborhood_graph(
+      cloud, params.neighbor_count, params.min_neighbor_count, params.max_neighbor_count);
+  result.params.neighbor_count = graph.neighbor_count;
+  result.mean_edge_length = mean_edge_length(graph);
+  const GraphComponents components = find_connected_components(graph);
+  clock.done("neighborhood");
+
+  const std::vector<std::uint32_t> sources =
+      choose_sources(cloud, graph, components, params.source);
+  clock.done("source");
+  const GeodesicField field = compute_geodesic_field(graph, sources);
+  clock.done("geodesic");
+
+  const LevelSets levels =
+      extract_level_sets(graph, field, components, {params.level_count, params.alpha, params.beta});
+  clock.done("levels");
+  const Sections sections = split_sections(cloud, graph, components, field, levels,
+                                           params.section_rule, params.cut_factor);
+  clock.done("sections");
+
+  Skeleton skeleton = link_sections(levels, sections, field);
+  clock.done("link");
+
+  // Components without a single level get a lone node at the end of the list.
+  const std::size_t section_count = skeleton.size();
+  std::vector<std::int32_t> component_node(components.count(), -1);
+  for (std::uint32_t c = 0; c < components.count(); ++c) {
+    if (levels.component_first_level[c] == levels.component_first_level[c + 1]) {
+      component_node[c] = static_cast<std::int32_t>(skeleton.size());
+      skeleton.nodes.push_back(lone_node(cloud, components, c));
+    }
+  }
+  std::vector<std::int32_t> remap = prune_spurs(skeleton, params.spur_length);
+  remap = compose(remap, order_parents_first(skeleton));
+  clock.done("refine");
+
+  std::vector<std::int32_t> section_node(
+      remap.begin(), remap.begin() + static_cast<std::ptrdiff_t>(section_count));
+  for (std::uint32_t c = 0; c < components.count(); ++c) {
+    if (component_node[c] >= 0) {
+      component_node[c] = remap[static_cast<std::size_t>(component_node[c])];
+    } else {
+      // Points below the first level belong to the root: the largest first-level section.
+      const std::uint32_t first = sections.level_offsets[levels.component_first_level[c]];
+      const std::uint32_t last = sections.level_offsets[levels.component_first_level[c] + 1];
+      for (std::uint32_t s = first; s < last; ++s) {
+        if (skeleton.nodes[static_cast<std::size_t>(section_node[s])].parent < 0) {
+          component_node[c] = section_node[s];
+          break;
+        }
+      }
+    }
+  }
+  result.labels =
+      detail::label_points(field, components, levels, sections, section_node, component_node);
+  clock.done("labels");
+
+  result.components.resize(components.count());
+  int largest_levels = 0;
+  std::uint32_t largest_size = 0;
+  for (std::uint32_t c = 0; c < components.count(); ++c) {
+    ComponentReport& report = result.components[c];
+    report.point_count = components.size[c];
+    report.source = sources[c];
+    report.level_count =
+        static_cast<int>(levels.component_first_level[c + 1] - levels.component_first_level[c]);
+    if (report.point_count > largest_size) {
+      largest_size = report.point_count;
+      largest_levels = report.level_count;
+    }
+  }
+  for (std::size_t v = 0; v < cloud.size(); ++v) {
+    ComponentReport& report = result.components[components.label[v]];
+    report.max_distance = std::max(report.max_distance, field.distance[v]);
+  }
+  for (const SkeletonNode& node : skeleton.nodes) ++result.components[node.component].node_count;
+  result.params.level_count = largest_levels;
+  result.skeleton = std::move(skeleton);
+  return result;
+}
+
+}  // namespace geoskel

@@ -1,0 +1,128 @@
+// The default split of a level set. A level set of the graph distance is jagged: its crossings
+// bunch beside vertices and leave gaps of several edge lengths where the cut of the graph
+// meanders, so no distance threshold on the crossings alone separates gaps from branches at
+// every sampling density. A band of the graph a few edge lengths thick around the level is a
+// strip of the surface instead, which stays connected along a ring and breaks only where the
+// surface itself does (between branches). Its half-width is measured in the local edge length
+// so that sparse parts of an unevenly sampled cloud get a wider band.
+
+#include <algorithm>
+#include <cmath>
+
+#include "detail/union_find.hpp"
+#include "sections/level_partition.hpp"
+
+namespace geoskel::detail {
+namespace {
+
+/// Mean length of each vertex's edges: the local sampling distance.
+std::vector<float> local_edge_length(const NeighborhoodGraph& graph) {
+  std::vector<float> out(graph.vertex_count(), 0.0F);
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    double sum = 0.0;
+    for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) sum += graph.lengths[e];
+    const std::uint32_t degree = graph.offsets[v + 1] - graph.offsets[v];
+    out[v] = degree > 0 ? static_cast<float>(sum / degree) : 0.0F;
+  }
+  return out;
+}
+
+/// Per level, the sorted vertices of its band (CSR).
+struct BandMembers {
+  std::vector<std::uint64_t> offsets;
+  std::vector<std::uint32_t> vertices;
+};
+
+BandMembers band_members(const GeodesicField& field, const LevelSets& levels,
+                         const std::vector<std::uint32_t>& component,
+                         const std::vector<float>& scale, double cut_factor) {
+  const std::size_t vertex_count = field.distance.size();
+  auto level_range = [&](std::size_t v, const double*& first, const double*& last) {
+    const std::uint32_t c = component[v];
+    const double* begin = levels.values.data() + levels.component_first_level[c];
+    const double* end = levels.values.data() + levels.component_first_level[c + 1];
+    const double d = field.distance[v];
+    const double half = cut_factor * static_cast<double>(scale[v]);
+    first = std::upper_bound(begin, end, d - half);
+    last = std::lower_bound(first, end, d + half);
+    if (!std::isfinite(d)) last = first;
+  };
+  BandMembers bands;
+  bands.offsets.assign(levels.level_count() + 1, 0);
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    const double *first = nullptr, *last = nullptr;
+    level_range(v, first, last);
+    for (const double* l = first; l != last; ++l)
+      ++bands.offsets[static_cast<std::size_t>(l - levels.values.data()) + 1];
+  }
+  for (std::size_t l = 0; l < levels.level_count(); ++l) bands.offsets[l + 1] += bands.offsets[l];
+  bands.vertices.resize(bands.offsets.back());
+  std::vector<std::uint64_t> fill(bands.offsets.begin(), bands.offsets.end() - 1);
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    const double *first = nullptr, *last = nullptr;
+    level_range(v, first, last);
+    for (const double* l = first; l != last; ++l) {
+      bands.vertices[fill[static_cast<std::size_t>(l - levels.values.data())]++] =
+          static_cast<std::uint32_t>(v);
+    }
+  }
+  return bands;
+}
+
+std::vector<std::uint32_t> label_level(std::size_t level, const NeighborhoodGraph& graph,
+                                       const LevelSets& levels, const BandMembers& bands,
+                                       std::uint32_t& count) {
+  const auto first = bands.vertices.begin() + static_cast<std::ptrdiff_t>(bands.offsets[level]);
+  const auto last = bands.vertices.begin() + static_cast<std::ptrdiff_t>(bands.offsets[level + 1]);
+  const auto local = [&](std::uint32_t v) -> std::int64_t {
+    const auto it = std::lower_bound(first, last, v);
+    return it != last && *it == v ? it - first : -1;
+  };
+  UnionFind sets(static_cast<std::size_t>(last - first));
+  for (auto it = first; it != last; ++it) {
+    const std::uint32_t v = *it;
+    for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) {
+      if (graph.targets[e] <= v) continue;
+      const std::int64_t j = local(graph.targets[e]);
+      if (j >= 0) sets.unite(static_cast<std::uint32_t>(it - first), static_cast<std::uint32_t>(j));
+    }
+  }
+  // Crossings take their band component; an edge too long to have an endpoint in the band is
+  // a section of its own. Labels are then made dense in crossing order.
+  const std::uint32_t crossing_count = levels.offsets[level + 1] - levels.offsets[level];
+  std::vector<std::uint32_t> label(crossing_count);
+  const auto band_size = static_cast<std::uint32_t>(last - first);
+  for (std::uint32_t i = 0; i < crossing_count; ++i) {
+    const Crossing& c = levels.crossings[levels.offsets[level] + i];
+    std::int64_t j = local(c.lower);
+    if (j < 0) j = local(c.upper);
+    label[i] = j >= 0 ? sets.find(static_cast<std::uint32_t>(j)) : band_size + i;
+  }
+  std::vector<std::uint32_t> dense(band_size + crossing_count, kNoVertex);
+  count = 0;
+  for (std::uint32_t& l : label) {
+    if (dense[l] == kNoVertex) dense[l] = count++;
+    l = dense[l];
+  }
+  return label;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::uint32_t>> partition_by_graph_band(
+    const NeighborhoodGraph& graph, const GraphComponents& components, const GeodesicField& field,
+    const LevelSets& levels, double cut_factor, std::vector<std::uint32_t>& counts) {
+  const std::vector<float> scale = local_edge_length(graph);
+  const BandMembers bands = band_members(field, levels, components.label, scale, cut_factor);
+  std::vector<std::vector<std::uint32_t>> labels(levels.level_count());
+  counts.assign(levels.level_count(), 0);
+  const auto level_count = static_cast<std::int64_t>(levels.level_count());
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::int64_t l = 0; l < level_count; ++l) {
+    const auto level = static_cast<std::size_t>(l);
+    labels[level] = label_level(level, graph, levels, bands, counts[level]);
+  }
+  return labels;
+}
+
+}  // namespace geoskel::detail

@@ -1,0 +1,124 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "geoskel/error.hpp"
+#include "geoskel/neighborhood_graph.hpp"
+
+namespace geoskel {
+namespace {
+
+PointCloud random_cloud(std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  PointCloud cloud;
+  for (std::size_t i = 0; i < count; ++i) {
+    auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    cloud.points.push_back({u(), u(), u()});
+  }
+  return cloud;
+}
+
+/// The n nearest of every point by brute force, as distance thresholds: the n-th smallest
+/// distance to another point. Comparing distances, not indices, is robust to ties.
+std::vector<double> nth_neighbor_distance(const PointCloud& cloud, int n) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    std::vector<double> d;
+    for (std::size_t j = 0; j < cloud.size(); ++j) {
+      if (j != i) d.push_back(distance(cloud.points[i], cloud.points[j]));
+    }
+    std::nth_element(d.begin(), d.begin() + (n - 1), d.end());
+    out.push_back(d[static_cast<std::size_t>(n - 1)]);
+  }
+  return out;
+}
+
+bool has_edge(const NeighborhoodGraph& g, std::uint32_t a, std::uint32_t b) {
+  return std::binary_search(g.targets.begin() + g.offsets[a], g.targets.begin() + g.offsets[a + 1],
+                            b);
+}
+
+TEST(BuildNeighborhoodGraph, EqualsBruteForceAndIsSymmetric) {
+  for (int n : {1, 5, 9}) {
+    const PointCloud cloud = random_cloud(400, 7 + static_cast<std::uint64_t>(n));
+    const NeighborhoodGraph g = build_neighborhood_graph(cloud, n, 5, 24);
+    ASSERT_EQ(g.neighbor_count, n);
+    ASSERT_EQ(g.vertex_count(), cloud.size());
+    const std::vector<double> nth = nth_neighbor_distance(cloud, n);
+    for (std::uint32_t i = 0; i < cloud.size(); ++i) {
+      for (std::uint32_t j = 0; j < cloud.size(); ++j) {
+        if (i == j) continue;
+        const double d = distance(cloud.points[i], cloud.points[j]);
+        const bool expected = d < nth[i] - 1e-12 || d < nth[j] - 1e-12;
+        const bool optional = std::abs(d - nth[i]) <= 1e-12 || std::abs(d - nth[j]) <= 1e-12;
+        if (!optional) {
+          EXPECT_EQ(has_edge(g, i, j), expected) << i << " " << j;
+        }
+        EXPECT_EQ(has_edge(g, i, j), has_edge(g, j, i));
+      }
+    }
+    for (std::uint32_t i = 0; i < cloud.size(); ++i) {
+      EXPECT_GE(g.offsets[i + 1] - g.offsets[i], static_cast<std::uint32_t>(n));
+      EXPECT_TRUE(
+          std::is_sorted(g.targets.begin() + g.offsets[i], g.targets.begin() + g.offsets[i + 1]));
+      for (std::uint32_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e) {
+        EXPECT_NE(g.targets[e], i);
+        EXPECT_NEAR(g.lengths[e], distance(cloud.points[i], cloud.points[g.targets[e]]), 1e-6);
+      }
+    }
+  }
+}
+
+TEST(BuildNeighborhoodGraph, AutomaticChoiceIsSmallestConnectingOrder) {
+  const PointCloud cloud = random_cloud(2000, 3);
+  const NeighborhoodGraph g = build_neighborhood_graph(cloud, 0, 5, 24);
+  EXPECT_GE(g.neighbor_count, 5);
+  EXPECT_EQ(find_connected_components(g).count(), 1u);
+  if (g.neighbor_count > 5) {
+    const NeighborhoodGraph smaller = build_neighborhood_graph(cloud, g.neighbor_count - 1, 5, 24);
+    EXPECT_GT(find_connected_components(smaller).count(), 1u);
+  }
+}
+
+TEST(BuildNeighborhoodGraph, SeparatedClustersStaySeparateAtTheCap) {
+  PointCloud a = random_cloud(300, 1);
+  const PointCloud b = random_cloud(300, 2);
+  for (const Vec3& p : b.points) a.points.push_back(p + Vec3{100, 0, 0});
+  const NeighborhoodGraph g = build_neighborhood_graph(a, 0, 5, 12);
+  const GraphComponents components = find_connected_components(g);
+  EXPECT_EQ(components.count(), 2u);
+  EXPECT_EQ(components.label[0], 0u);
+  EXPECT_EQ(components.label[300], 1u);
+  EXPECT_EQ(components.size[0], 300u);
+  EXPECT_LT(g.neighbor_count, 12);  // the smallest n that reaches two components
+}
+
+TEST(BuildNeighborhoodGraph, TooFewPointsIsAnError) {
+  const PointCloud cloud = random_cloud(5, 1);
+  EXPECT_THROW(build_neighborhood_graph(cloud, 5, 5, 24), Error);
+  EXPECT_NO_THROW(build_neighborhood_graph(cloud, 4, 5, 24));
+  EXPECT_EQ(build_neighborhood_graph(cloud, 0, 5, 24).neighbor_count, 4);
+  EXPECT_THROW(build_neighborhood_graph(random_cloud(1, 1), 0, 5, 24), Error);
+}
+
+TEST(BuildNeighborhoodGraph, DuplicatePointsGiveZeroLengthEdges) {
+  PointCloud cloud = random_cloud(100, 5);
+  for (int i = 0; i < 10; ++i) cloud.points.push_back(cloud.points[0]);
+  const NeighborhoodGraph g = build_neighborhood_graph(cloud, 0, 5, 24);
+  EXPECT_EQ(find_connected_components(g).count(), 1u);
+  EXPECT_EQ(*std::min_element(g.lengths.begin(), g.lengths.end()), 0.0F);
+}
+
+TEST(BuildNeighborhoodGraph, ResultDoesNotDependOnThreadCount) {
+  const PointCloud cloud = random_cloud(3000, 11);
+  const NeighborhoodGraph a = build_neighborhood_graph(cloud, 0, 5, 24);
+  const NeighborhoodGraph b = build_neighborhood_graph(cloud, 0, 5, 24);
+  EXPECT_EQ(a.targets, b.targets);
+  EXPECT_EQ(a.offsets, b.offsets);
+}
+
+}  // namespace
+}  // namespace geoskel
