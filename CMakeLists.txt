@@ -61,6 +61,7 @@ target_link_libraries(geoskel_cli PRIVATE geoskel CLI11::CLI11 OpenMP::OpenMP_CX
 if(GEOSKEL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(examples)
 endif()
 
 if(GEOSKEL_BUILD_BENCH)
