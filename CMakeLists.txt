@@ -22,6 +22,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(nanoflann REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
@@ -51,7 +52,8 @@ target_include_directories(geoskel
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(geoskel PRIVATE nanoflann::nanoflann OpenMP::OpenMP_CXX geoskel_warnings)
+target_link_libraries(geoskel PRIVATE nanoflann::nanoflann Eigen3::Eigen OpenMP::OpenMP_CXX
+                                      geoskel_warnings)
 
 file(GLOB GEOSKEL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
 add_executable(geoskel_cli ${GEOSKEL_CLI_SOURCES})

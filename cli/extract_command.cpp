@@ -94,6 +94,16 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
   cmd->add_option("--spur-length", p.spur_length,
                   "Prune leaf branches shorter than this many radii; 0 keeps all")
       ->capture_default_str();
+  cmd->add_option("--cap-radius-ratio", p.cap_radius_ratio,
+                  "Drop end nodes whose radius is below this share of their branch's (end-cap "
+                  "rings); 0 keeps them")
+      ->capture_default_str();
+  cmd->add_flag("--no-branch-placement", options.no_branch_placement,
+                "Keep branch nodes where the level set splits (the paper), instead of moving "
+                "them back to where the branches meet");
+  cmd->add_flag("--paper", options.paper,
+                "The method as published: --sections paper, --min-neighbors 5, no spur "
+                "pruning, no cap trimming, no branch placement (for comparison)");
   cmd->add_option("--threads", p.threads, "Worker threads; 0 = all cores")->capture_default_str();
   cmd->add_flag("-q,--quiet", options.quiet, "No summary line on stderr");
   return cmd;
@@ -104,6 +114,8 @@ int run_extract_command(ExtractOptions& options) {
   try {
     options.params.source = parse_source(options.source);
     options.params.section_rule = parse_section_rule(options.sections);
+    if (options.no_branch_placement) options.params.place_branch_nodes = false;
+    if (options.paper) apply_paper_method(options.params);
     validate(options.params);
   } catch (const Error& e) {
     std::cerr << "geoskel: " << e.what() << "\n";

@@ -17,6 +17,8 @@ struct ExtractOptions {
   std::string source = to_string(Params{}.source);
   std::string sections = to_string(Params{}.section_rule);
   bool quiet = false;
+  bool paper = false;
+  bool no_branch_placement = false;
   Params params;
 };
 

@@ -81,9 +81,19 @@ struct Params {
   /// Leaf branches shorter than this many radii of the node they hang from are pruned.
   /// 0 keeps every spur (the paper's raw output).
   double spur_length = 2.0;
+  /// End nodes whose radius is below this share of their branch's radius are end-cap rings and
+  /// are removed (see trim_tip_caps); 0 keeps them.
+  double cap_radius_ratio = 0.85;
+  /// Move branch nodes back to where the branches meet (see place_branch_nodes); false keeps
+  /// the paper's placement at the first level that splits.
+  bool place_branch_nodes = true;
   /// Worker threads; 0 uses every core. The output does not depend on it.
   int threads = 0;
 };
+
+/// Turns `params` into the method as the paper publishes it, for comparison: the literal
+/// section rule, n from 5, and none of the refinements (spurs, caps, branch placement).
+void apply_paper_method(Params& params);
 
 /// Throws Error(kBadParams) naming the first parameter out of its valid range.
 void validate(const Params& params);

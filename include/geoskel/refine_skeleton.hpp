@@ -14,6 +14,20 @@ namespace geoskel {
 /// it (itself if kept, its nearest kept ancestor if pruned). Relative node order is kept.
 std::vector<std::int32_t> prune_spurs(Skeleton& skeleton, double spur_length);
 
+/// Moves every branch node to where its branches meet (paper §6: branch points land one level
+/// late). Branch nodes closer to each other than the radius between them are first merged
+/// into one; then each is moved to the least-squares meeting point of straight fits of its
+/// child branches and of its parent branch beyond the merged zone, and the nodes of merged
+/// sections between that point and the split are removed. Returns the old-to-new node map,
+/// as prune_spurs does.
+std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton);
+
+/// Removes the nodes of closed end caps: at every tip (and at a root with one child), the run
+/// of end nodes whose radius is below `ratio` times the median radius of the next four radii
+/// of the branch. Those sections are the shrinking rings of the cap, past the centre of the cap
+/// where the medial axis ends. Returns the old-to-new node map, as prune_spurs does.
+std::vector<std::int32_t> trim_tip_caps(Skeleton& skeleton, double ratio);
+
 /// Reorders the nodes so that every parent comes before its children (breadth first from the
 /// roots, roots and children in their old order). Returns, per old node, its new index.
 std::vector<std::int32_t> order_parents_first(Skeleton& skeleton);

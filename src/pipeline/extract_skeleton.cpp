@@ -137,6 +137,10 @@ Result extract_skeleton(const PointCloud& cloud, const Params& params) {
     }
   }
   std::vector<std::int32_t> remap = prune_spurs(skeleton, params.spur_length);
+  if (params.place_branch_nodes) remap = compose(remap, place_branch_nodes(skeleton));
+  if (params.cap_radius_ratio > 0.0) {
+    remap = compose(remap, trim_tip_caps(skeleton, params.cap_radius_ratio));
+  }
   remap = compose(remap, order_parents_first(skeleton));
   clock.done("refine");
 

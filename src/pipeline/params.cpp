@@ -108,6 +108,14 @@ std::string to_string(SectionRule rule) {
   return "radius";
 }
 
+void apply_paper_method(Params& params) {
+  params.section_rule = SectionRule::kPaper;
+  params.min_neighbor_count = 5;
+  params.spur_length = 0.0;
+  params.cap_radius_ratio = 0.0;
+  params.place_branch_nodes = false;
+}
+
 void validate(const Params& p) {
   auto fail = [](const std::string& what) { throw Error(ErrorKind::kBadParams, what); };
   if (p.neighbor_count < 0 || p.neighbor_count > 256)
@@ -124,6 +132,8 @@ void validate(const Params& p) {
     fail("--cut-factor must be a positive number");
   if (!(p.spur_length >= 0.0 && std::isfinite(p.spur_length)))
     fail("--spur-length must be zero or positive");
+  if (!(p.cap_radius_ratio >= 0.0 && p.cap_radius_ratio < 1.0))
+    fail("--cap-radius-ratio must be in [0, 1)");
   if (p.threads < 0 || p.threads > 1024) fail("--threads must be 0 (all cores) or positive");
   if (p.source.kind == SourceSpec::Kind::kExtreme && (p.source.axis < 0 || p.source.axis > 2))
     fail("--source axis must be x, y or z");

@@ -1,0 +1,213 @@
+// Branch nodes where the branches meet. A level set splits only once it has passed the crotch,
+// about r / sin(half the branching angle) beyond the junction, so the raw branch node lands late
+// (the paper's open problem) and the sections before it are merged rings whose centroids sit in
+// the crotch, outside the shape. Here every branch node is moved to the least-squares meeting
+// point of straight fits of its parent branch and of its child branches, and the merged nodes
+// between that point and the split are dropped. Close cascades of branch nodes (a three-way
+// split resolved over two levels) are first collapsed into one.
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "geoskel/refine_skeleton.hpp"
+#include "refine/skeleton_children.hpp"
+
+namespace geoskel {
+namespace {
+
+struct Line {
+  Vec3 point;
+  Vec3 direction;  // unit
+  bool valid = false;
+};
+
+Line fit_line(const Skeleton& skeleton, const std::vector<std::size_t>& nodes) {
+  Line line;
+  if (nodes.size() < 3) return line;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t i : nodes) {
+    const Vec3& p = skeleton.nodes[i].position;
+    mean += Eigen::Vector3d(p.x, p.y, p.z);
+  }
+  mean /= static_cast<double>(nodes.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (std::size_t i : nodes) {
+    const Vec3& p = skeleton.nodes[i].position;
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - mean;
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  const Eigen::Vector3d axis = solver.eigenvectors().col(2);
+  line.point = {mean.x(), mean.y(), mean.z()};
+  line.direction = {axis.x(), axis.y(), axis.z()};
+  line.valid = solver.eigenvalues()(2) > 0.0;
+  return line;
+}
+
+/// Nodes below `branch` along child `first`, up to `max_length` of curve or the next branch
+/// node or tip.
+std::vector<std::size_t> child_run(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
+                                   std::size_t branch, std::size_t first, double max_length) {
+  std::vector<std::size_t> run;
+  double length = 0.0;
+  std::size_t previous = branch;
+  std::size_t at = first;
+  for (;;) {
+    length += distance(skeleton.nodes[previous].position, skeleton.nodes[at].position);
+    if (length > max_length) break;
+    run.push_back(at);
+    if (kids.count(at) != 1) break;
+    previous = at;
+    at = kids.of(at)[0];
+  }
+  return run;
+}
+
+/// Ancestors of `branch` up to the previous branch node or root (exclusive of `branch`),
+/// nearest first, with their curve distance from it.
+void parent_run(const Skeleton& skeleton, const detail::SkeletonChildren& kids, std::size_t branch,
+                std::vector<std::size_t>& nodes, std::vector<double>& arc) {
+  nodes.clear();
+  arc.clear();
+  double length = 0.0;
+  std::size_t at = branch;
+  while (skeleton.nodes[at].parent >= 0) {
+    const auto up = static_cast<std::size_t>(skeleton.nodes[at].parent);
+    length += distance(skeleton.nodes[at].position, skeleton.nodes[up].position);
+    nodes.push_back(up);
+    arc.push_back(length);
+    if (kids.count(up) != 1) break;
+    at = up;
+  }
+}
+
+double median_radius(const Skeleton& skeleton, const std::vector<std::size_t>& nodes) {
+  std::vector<double> r;
+  for (std::size_t i : nodes) r.push_back(skeleton.nodes[i].radius);
+  if (r.empty()) return 0.0;
+  std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
+  return r[r.size() / 2];
+}
+
+/// Least-squares point nearest to all lines; false when they are (nearly) parallel.
+bool meeting_point(const std::vector<Line>& lines, Vec3& out) {
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const Line& line : lines) {
+    const Eigen::Vector3d u(line.direction.x, line.direction.y, line.direction.z);
+    const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - u * u.transpose();
+    a += projector;
+    b += projector * Eigen::Vector3d(line.point.x, line.point.y, line.point.z);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(a);
+  if (solver.eigenvalues()(0) < 0.05 * static_cast<double>(lines.size())) return false;
+  const Eigen::Vector3d x = a.ldlt().solve(b);
+  out = {x.x(), x.y(), x.z()};
+  return is_finite(out);
+}
+
+/// Collapses branch nodes whose parent branch node is closer than `factor` times the radius of
+/// the chain between them: the children of the lower one move up. Returns the nodes to drop.
+std::vector<bool> collapse_cascades(Skeleton& skeleton, double factor) {
+  std::vector<bool> keep(skeleton.size(), true);
+  const detail::SkeletonChildren kids(skeleton);
+  std::vector<std::size_t> chain;
+  std::vector<double> arc;
+  // Deepest first, so a cascade of several collapses onto its top.
+  for (std::size_t b = skeleton.size(); b-- > 0;) {
+    if (kids.count(b) < 2 || skeleton.nodes[b].parent < 0) continue;
+    parent_run(skeleton, kids, b, chain, arc);
+    const std::size_t top = chain.back();
+    if (kids.count(top) < 2) continue;  // reached a root, not a branch node
+    std::vector<std::size_t> between(chain.begin(), chain.end() - 1);
+    between.push_back(b);
+    const double radius = median_radius(skeleton, between);
+    if (arc.back() >= factor * radius) continue;
+    for (std::size_t i : between) keep[i] = false;
+  }
+  return keep;
+}
+
+/// Moves one branch node to where its branches meet and marks the merged nodes before it.
+void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::size_t branch,
+               std::vector<bool>& keep) {
+  std::vector<Line> lines;
+  double arm_radius = 0.0;
+  double min_cos = 1.0;
+  std::vector<Vec3> directions;
+  for (std::uint32_t child : kids.of(branch)) {
+    const std::vector<std::size_t> probe = child_run(skeleton, kids, branch, child, 1e300);
+    const double r = median_radius(skeleton, probe);
+    const std::vector<std::size_t> run = child_run(skeleton, kids, branch, child, 4.0 * r);
+    Line line = fit_line(skeleton, run);
+    if (!line.valid) continue;
+    // Orient away from the branch node.
+    if (dot(line.direction,
+            skeleton.nodes[run.back()].position - skeleton.nodes[run.front()].position) < 0) {
+      line.direction = line.direction * -1.0;
+    }
+    for (const Vec3& d : directions) min_cos = std::min(min_cos, dot(d, line.direction));
+    directions.push_back(line.direction);
+    arm_radius = std::max(arm_radius, r);
+    lines.push_back(line);
+  }
+  if (lines.size() < 2 || arm_radius <= 0.0) return;
+  // The merged zone reaches about r / sin(theta) before the split, theta half the smallest angle
+  // between child branches; the parent is fitted beyond it.
+  const double half_angle = 0.5 * std::acos(std::clamp(min_cos, -1.0, 1.0));
+  const double crotch = arm_radius / std::max(std::sin(half_angle), 0.2);
+  std::vector<std::size_t> chain;
+  std::vector<double> arc;
+  parent_run(skeleton, kids, branch, chain, arc);
+  std::vector<std::size_t> beyond;
+  for (std::size_t k = 0; k < chain.size(); ++k) {
+    if (arc[k] > 1.5 * crotch && arc[k] < 1.5 * crotch + 4.0 * arm_radius)
+      beyond.push_back(chain[k]);
+  }
+  Line parent = fit_line(skeleton, beyond);
+  if (!parent.valid) return;
+  if (dot(parent.direction, skeleton.nodes[branch].position - parent.point) < 0) {
+    parent.direction = parent.direction * -1.0;
+  }
+  lines.push_back(parent);
+  Vec3 junction;
+  if (!meeting_point(lines, junction)) return;
+  // Only ever move back along the parent, and no farther than the merged zone.
+  const double back = dot(skeleton.nodes[branch].position - junction, parent.direction);
+  if (back < 0.0 ||
+      distance(junction, skeleton.nodes[branch].position) > 2.0 * crotch + arm_radius) {
+    return;
+  }
+  std::size_t first_kept = branch;
+  for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+    if (dot(skeleton.nodes[chain[k]].position - junction, parent.direction) <= 0.0) break;
+    keep[chain[k]] = false;
+    first_kept = chain[k + 1];
+  }
+  skeleton.nodes[branch].position = junction;
+  if (first_kept != branch) skeleton.nodes[branch].radius = skeleton.nodes[first_kept].radius;
+}
+
+std::vector<std::int32_t> compose(const std::vector<std::int32_t>& first,
+                                  const std::vector<std::int32_t>& second) {
+  std::vector<std::int32_t> out(first.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    out[i] = first[i] < 0 ? -1 : second[static_cast<std::size_t>(first[i])];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton) {
+  std::vector<std::int32_t> remap = keep_nodes(skeleton, collapse_cascades(skeleton, 1.0));
+  std::vector<bool> keep(skeleton.size(), true);
+  const detail::SkeletonChildren kids(skeleton);
+  for (std::size_t b = 0; b < skeleton.size(); ++b) {
+    if (kids.count(b) >= 2 && skeleton.nodes[b].parent >= 0) place_one(skeleton, kids, b, keep);
+  }
+  return compose(remap, keep_nodes(skeleton, keep));
+}
+
+}  // namespace geoskel
