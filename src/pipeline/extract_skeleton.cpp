@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -146,20 +147,12 @@ Result extract_skeleton(const PointCloud& cloud, const Params& params) {
 
   std::vector<std::int32_t> section_node(
       remap.begin(), remap.begin() + static_cast<std::ptrdiff_t>(section_count));
-  for (std::uint32_t c = 0; c < components.count(); ++c) {
-    if (component_node[c] >= 0) {
-      component_node[c] = remap[static_cast<std::size_t>(component_node[c])];
-    } else {
-      // Points below the first level belong to the root: the largest first-level section.
-      const std::uint32_t first = sections.level_offsets[levels.component_first_level[c]];
-      const std::uint32_t last = sections.level_offsets[levels.component_first_level[c] + 1];
-      for (std::uint32_t s = first; s < last; ++s) {
-        if (skeleton.nodes[static_cast<std::size_t>(section_node[s])].parent < 0) {
-          component_node[c] = section_node[s];
-          break;
-        }
-      }
-    }
+  // Points below the first level (and any whose section was trimmed at the root end) belong
+  // to their component's root.
+  std::fill(component_node.begin(), component_node.end(), -1);
+  for (std::size_t i = skeleton.size(); i-- > 0;) {
+    if (skeleton.nodes[i].parent < 0)
+      component_node[skeleton.nodes[i].component] = static_cast<std::int32_t>(i);
   }
   result.labels =
       detail::label_points(field, components, levels, sections, section_node, component_node);
