@@ -28,7 +28,8 @@ struct Skeleton {
 /// Number of children of every node.
 std::vector<std::uint32_t> child_counts(const Skeleton& skeleton);
 
-/// Nodes with two or more children: where branches meet.
+/// Nodes where three or more curve pieces meet: a parent and two children, or three children
+/// at a root (a root with two children is the middle of one curve).
 std::size_t count_branch_nodes(const Skeleton& skeleton);
 
 /// Nodes with no children (the tips), plus every root with exactly one child (the other end

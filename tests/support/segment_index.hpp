@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geoskel/vec3.hpp"
+#include "support/box_grid.hpp"
+
+namespace geoskel::test {
+
+/// A straight piece of a polyline tree with a radius at each end (linear in between).
+/// a == b is allowed: a point sample.
+struct RadiusSegment {
+  Vec3 a;
+  Vec3 b;
+  double radius_a = 0.0;
+  double radius_b = 0.0;
+};
+
+/// The point of a segment set nearest to a query point.
+struct NearestOnSegment {
+  std::uint32_t segment = BoxGrid::npos;  ///< npos when the index is empty
+  double t = 0.0;                         ///< position along the segment, 0 at a, 1 at b
+  double distance = 0.0;                  ///< Euclidean; +inf when the index is empty
+  double radius = 0.0;                    ///< radius interpolated at t
+};
+
+/// Parameter in [0, 1] of the point of segment [a, b] nearest to p (0 for a point segment).
+double closest_parameter(Vec3 a, Vec3 b, Vec3 p);
+
+/// Nearest-segment queries over a fixed set of segments, on a uniform grid (see BoxGrid).
+/// Long segments are split into grid-sized pieces so that no box covers many empty cells.
+/// cell_size should be about the typical query distance (the tube radius for centerlines).
+/// Ties are broken toward the lower segment index. Read-only after construction.
+class SegmentIndex {
+ public:
+  SegmentIndex(std::vector<RadiusSegment> segments, double cell_size);
+
+  NearestOnSegment nearest(Vec3 p) const;
+  const std::vector<RadiusSegment>& segments() const { return segments_; }
+
+ private:
+  std::vector<RadiusSegment> segments_;
+  BoxGrid grid_;
+};
+
+}  // namespace geoskel::test
