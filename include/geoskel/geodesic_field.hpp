@@ -17,7 +17,7 @@ struct GeodesicField {
   std::vector<double> distance;            ///< +infinity where no source is reachable
   std::vector<std::uint32_t> predecessor;  ///< kNoVertex at a source and where unreachable
   std::vector<std::uint32_t> sources;
-  /// The vertex settled last (the farthest one, ties broken by index), per source in order.
+  /// The farthest vertex of each source's tree (ties to the smallest index), per source.
   std::vector<std::uint32_t> farthest;
 };
 

@@ -46,7 +46,7 @@ enum class SectionRule {
   kSharedVertex,
 };
 
-/// Parses "paper" or "radius"; throws Error(kBadParams) on anything else.
+/// Parses "band", "radius", "shared-vertex" or "paper"; throws Error(kBadParams) otherwise.
 SectionRule parse_section_rule(const std::string& text);
 std::string to_string(SectionRule rule);
 
