@@ -56,7 +56,7 @@ std::vector<std::uint32_t> choose_sources(const PointCloud& cloud, const Neighbo
   if (spec.kind == SourceSpec::Kind::kExtreme) {
     return extreme_per_component(cloud, components, spec.axis, spec.highest);
   }
-  // The paper's heuristic: x_0 is the first point, x_s the last one Dijkstra settles from it.
+  // The paper's heuristic: x_0 is the first point, x_s the farthest from it in the graph.
   std::vector<std::uint32_t> sources =
       compute_geodesic_field(graph, first_vertex_per_component(components)).farthest;
   std::uint32_t fixed = kNoVertex;
