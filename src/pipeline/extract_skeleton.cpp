@@ -9,6 +9,7 @@
 #include <string>
 
 #include "detail/median.hpp"
+#include "detail/spatial_order.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/geodesic_field.hpp"
 #include "geoskel/level_sets.hpp"
@@ -86,6 +87,41 @@ SkeletonNode lone_node(const PointCloud& cloud, const GraphComponents& component
   return node;
 }
 
+PointCloud reordered(const PointCloud& input, const std::vector<std::uint32_t>& order) {
+  PointCloud out;
+  out.points.resize(input.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out.points[k] = input.points[order[k]];
+  return out;
+}
+
+/// A source given by input index names the same point in the reordered cloud.
+SourceSpec source_in_order(SourceSpec spec, const std::vector<std::uint32_t>& order) {
+  if (spec.kind != SourceSpec::Kind::kIndex || spec.index >= order.size()) return spec;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (order[k] == spec.index) {
+      spec.index = static_cast<std::uint32_t>(k);
+      break;
+    }
+  }
+  return spec;
+}
+
+template <class T>
+std::vector<T> scatter(const std::vector<T>& values, const std::vector<std::uint32_t>& order) {
+  std::vector<T> out(values.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[order[k]] = values[k];
+  return out;
+}
+
+PointLabels in_input_order(const PointLabels& labels, const std::vector<std::uint32_t>& order) {
+  PointLabels out;
+  out.distance = scatter(labels.distance, order);
+  out.level = scatter(labels.level, order);
+  out.node = scatter(labels.node, order);
+  out.component = scatter(labels.component, order);
+  return out;
+}
+
 std::vector<std::int32_t> compose(const std::vector<std::int32_t>& first,
                                   const std::vector<std::int32_t>& second) {
   std::vector<std::int32_t> out(first.size());
@@ -97,13 +133,21 @@ std::vector<std::int32_t> compose(const std::vector<std::int32_t>& first,
 
 }  // namespace
 
-Result extract_skeleton(const PointCloud& cloud, const Params& params) {
+Result extract_skeleton(const PointCloud& input, const Params& params) {
   validate(params);
-  check_cloud(cloud);
+  check_cloud(input);
   const ThreadScope threads(params.threads);
   Result result;
   result.params = params;
   StageClock clock(result.timings);
+
+  // Every stage works on the points in Morton order, where neighbours in space are neighbours
+  // in memory; results are mapped back to input indices at the end. The skeleton then does
+  // not depend on the order of the points in the file either.
+  const std::vector<std::uint32_t> order = detail::spatial_order(input);
+  const PointCloud cloud = reordered(input, order);
+  const SourceSpec source_spec = source_in_order(params.source, order);
+  clock.done("order");
 
   const NeighborhoodGraph graph = build_neighborhood_graph(
       cloud, params.neighbor_count, params.min_neighbor_count, params.max_neighbor_count);
@@ -112,8 +156,7 @@ Result extract_skeleton(const PointCloud& cloud, const Params& params) {
   const GraphComponents components = find_connected_components(graph);
   clock.done("neighborhood");
 
-  const std::vector<std::uint32_t> sources =
-      choose_sources(cloud, graph, components, params.source);
+  const std::vector<std::uint32_t> sources = choose_sources(cloud, graph, components, source_spec);
   clock.done("source");
   const GeodesicField field = compute_geodesic_field(graph, sources);
   clock.done("geodesic");
@@ -154,8 +197,9 @@ Result extract_skeleton(const PointCloud& cloud, const Params& params) {
     if (skeleton.nodes[i].parent < 0)
       component_node[skeleton.nodes[i].component] = static_cast<std::int32_t>(i);
   }
-  result.labels =
-      detail::label_points(field, components, levels, sections, section_node, component_node);
+  result.labels = in_input_order(
+      detail::label_points(field, components, levels, sections, section_node, component_node),
+      order);
   clock.done("labels");
 
   result.components.resize(components.count());
@@ -164,7 +208,7 @@ Result extract_skeleton(const PointCloud& cloud, const Params& params) {
   for (std::uint32_t c = 0; c < components.count(); ++c) {
     ComponentReport& report = result.components[c];
     report.point_count = components.size[c];
-    report.source = sources[c];
+    report.source = order[sources[c]];
     report.level_count =
         static_cast<int>(levels.component_first_level[c + 1] - levels.component_first_level[c]);
     if (report.point_count > largest_size) {
