@@ -1,0 +1,113 @@
+// Formats a skeleton as geoskel's JSON: {"nodes":[...],"edges":[[parent_id,child_id],...],
+// "params":{...}}, ids from 1 as in SWC, one node or edge per line so that diffs stay readable.
+// "params" records every parameter as used plus the per-component report; it is {} for a bare
+// skeleton.
+#include "write/format_number.hpp"
+#include "write/skeleton_formats.hpp"
+
+namespace geoskel::detail {
+namespace {
+
+// Strings here are produced by to_string(SourceSpec) and to_string(SectionRule); escaping the
+// JSON specials keeps the output valid whatever those return.
+void append_string(std::string& out, const std::string& text) {
+  out += '"';
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\u00";
+      out += kHex[(c >> 4) & 0xf];
+      out += kHex[c & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  out += '"';
+}
+
+template <typename Value>
+void append_member(std::string& out, const char* key, Value value, bool first = false) {
+  if (!first) out += ',';
+  out += '"';
+  out += key;
+  out += "\":";
+  append_number(out, value);
+}
+
+void append_params(std::string& out, const Result& report) {
+  const Params& params = report.params;
+  out += '{';
+  append_member(out, "neighbor_count", params.neighbor_count, true);
+  append_member(out, "min_neighbor_count", params.min_neighbor_count);
+  append_member(out, "max_neighbor_count", params.max_neighbor_count);
+  append_member(out, "level_count", params.level_count);
+  append_member(out, "alpha", params.alpha);
+  append_member(out, "beta", params.beta);
+  out += ",\"source\":";
+  append_string(out, to_string(params.source));
+  out += ",\"sections\":";
+  append_string(out, to_string(params.section_rule));
+  append_member(out, "cut_factor", params.cut_factor);
+  append_member(out, "spur_length", params.spur_length);
+  append_member(out, "cap_radius_ratio", params.cap_radius_ratio);
+  out +=
+      params.place_branch_nodes ? ",\"place_branch_nodes\":true" : ",\"place_branch_nodes\":false";
+  // The thread count is left out on purpose: the output bytes must not depend on it.
+  out += ",\"components\":[";
+  for (std::size_t c = 0; c < report.components.size(); ++c) {
+    const ComponentReport& component = report.components[c];
+    if (c > 0) out += ',';
+    out += "\n{";
+    append_member(out, "points", component.point_count, true);
+    append_member(out, "source", component.source);
+    append_member(out, "max_distance", component.max_distance);
+    append_member(out, "level_count", component.level_count);
+    append_member(out, "nodes", component.node_count);
+    out += '}';
+  }
+  out += "],";
+  append_member(out, "mean_edge_length", report.mean_edge_length, true);
+  out += '}';
+}
+
+}  // namespace
+
+std::string format_json(const Skeleton& skeleton, const Result* report) {
+  std::string out = "{\"nodes\":[";
+  out.reserve(skeleton.size() * 96);
+  for (std::size_t i = 0; i < skeleton.size(); ++i) {
+    const SkeletonNode& node = skeleton.nodes[i];
+    out += i == 0 ? "\n{" : ",\n{";
+    append_member(out, "id", i + 1, true);
+    append_member(out, "x", node.position.x);
+    append_member(out, "y", node.position.y);
+    append_member(out, "z", node.position.z);
+    append_member(out, "radius", node.radius);
+    append_member(out, "level", node.level);
+    out += '}';
+  }
+  out += "],\n\"edges\":[";
+  bool first = true;
+  for (std::size_t i = 0; i < skeleton.size(); ++i) {
+    const std::int32_t parent = skeleton.nodes[i].parent;
+    if (parent < 0) continue;
+    out += first ? "\n[" : ",\n[";
+    first = false;
+    append_number(out, std::int64_t{parent} + 1);
+    out += ',';
+    append_number(out, i + 1);
+    out += ']';
+  }
+  out += "],\n\"params\":";
+  if (report != nullptr)
+    append_params(out, *report);
+  else
+    out += "{}";
+  out += "}\n";
+  return out;
+}
+
+}  // namespace geoskel::detail

@@ -1,0 +1,42 @@
+// Tests for the JSON writer: structure, ids, parameters and the per-component report.
+#include <gtest/gtest.h>
+
+#include "geoskel/write.hpp"
+#include "write/write_test_util.hpp"
+
+namespace geoskel {
+namespace {
+
+TEST(WriteJson, BareSkeletonHasEmptyParams) {
+  const test::TempDir dir;
+  write_skeleton(test::chain_skeleton(), dir.file("s.json"));
+  EXPECT_EQ(test::read_bytes(dir.file("s.json")),
+            "{\"nodes\":[\n"
+            "{\"id\":1,\"x\":0,\"y\":0,\"z\":0,\"radius\":1,\"level\":0},\n"
+            "{\"id\":2,\"x\":1,\"y\":0.5,\"z\":-2,\"radius\":0.25,\"level\":1},\n"
+            "{\"id\":3,\"x\":1.5,\"y\":1e-07,\"z\":3,\"radius\":0.1,\"level\":2}],\n"
+            "\"edges\":[\n[1,2],\n[2,3]],\n"
+            "\"params\":{}}\n");
+}
+
+TEST(WriteJson, ParamsHoldEveryParameterAndTheReport) {
+  const test::TempDir dir;
+  write_skeleton(test::sample_result(), dir.file("s.json"));
+  const std::string text = test::read_bytes(dir.file("s.json"));
+  for (const std::string key :
+       {"\"neighbor_count\":8", "\"min_neighbor_count\":6", "\"max_neighbor_count\":20",
+        "\"level_count\":40", "\"alpha\":0.05", "\"beta\":0.9", "\"source\":\"lowest-z\"",
+        "\"sections\":\"paper\"", "\"cut_factor\":1.25", "\"spur_length\":3",
+        "\"cap_radius_ratio\":0.85", "\"place_branch_nodes\":true",
+        "\"components\":[\n{\"points\":1000,\"source\":17,\"max_distance\":12.5,"
+        "\"level_count\":40,\"nodes\":3}]",
+        "\"mean_edge_length\":0.3125"})
+    EXPECT_NE(text.find(key), std::string::npos) << key << "\n" << text;
+  // The thread count would make the bytes depend on the machine.
+  EXPECT_EQ(text.find("threads"), std::string::npos) << text;
+  // The reader ignores params, so the file still reads back.
+  EXPECT_EQ(read_skeleton(dir.file("s.json")).size(), 3u);
+}
+
+}  // namespace
+}  // namespace geoskel
