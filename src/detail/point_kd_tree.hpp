@@ -1,8 +1,12 @@
 #pragma once
 
 // The one place that includes nanoflann: a k-d tree over a span of Vec3, so the stages ask for
-// nearest neighbours without knowing the library.
+// nearest neighbours without knowing the library. The tree holds its own float copy of the
+// points, centred on their bounding box: half the memory traffic of doubles, and centring keeps
+// float precision relative to the cloud's extent even for georeferenced coordinates
+// (UTM eastings near 500,000 m would otherwise be rounded to centimetres).
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -17,7 +21,8 @@ namespace geoskel::detail {
 class PointKdTree {
  public:
   explicit PointKdTree(std::span<const Vec3> points)
-      : adaptor_{points}, index_(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+      : adaptor_{centred_copy(points, centre_)},
+        index_(3, adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
     index_.buildIndex();
   }
 
@@ -25,8 +30,10 @@ class PointKdTree {
   /// distance; ties in distance are ordered by index so the result is reproducible.
   /// Returns how many were found (fewer only when the tree holds fewer points).
   std::size_t nearest(const Vec3& query, std::size_t count, std::uint32_t* indices,
-                      double* squared_distances) const {
-    const double q[3] = {query.x, query.y, query.z};
+                      float* squared_distances) const {
+    const float q[3] = {static_cast<float>(query.x - centre_.x),
+                        static_cast<float>(query.y - centre_.y),
+                        static_cast<float>(query.z - centre_.z)};
     const std::size_t found = index_.knnSearch(q, count, indices, squared_distances);
     sort_ties_by_index(found, indices, squared_distances);
     return found;
@@ -34,34 +41,51 @@ class PointKdTree {
 
   /// Every point within `radius` of `query` (itself included), in no particular order.
   void within(const Vec3& query, double radius,
-              std::vector<std::pair<std::uint32_t, double>>& found) const {
-    const double q[3] = {query.x, query.y, query.z};
+              std::vector<std::pair<std::uint32_t, float>>& found) const {
+    const float q[3] = {static_cast<float>(query.x - centre_.x),
+                        static_cast<float>(query.y - centre_.y),
+                        static_cast<float>(query.z - centre_.z)};
     nanoflann::SearchParams params;
     params.sorted = false;
-    index_.radiusSearch(q, radius * radius, found, params);
+    index_.radiusSearch(q, static_cast<float>(radius * radius), found, params);
   }
 
  private:
   struct Adaptor {
-    std::span<const Vec3> points;
-    std::size_t kdtree_get_point_count() const { return points.size(); }
-    double kdtree_get_pt(std::size_t i, std::size_t dim) const {
-      const Vec3& p = points[i];
-      return dim == 0 ? p.x : (dim == 1 ? p.y : p.z);
-    }
+    std::vector<float> coordinates;  // x, y, z per point
+    std::size_t kdtree_get_point_count() const { return coordinates.size() / 3; }
+    float kdtree_get_pt(std::size_t i, std::size_t dim) const { return coordinates[3 * i + dim]; }
     template <class Box>
     bool kdtree_get_bbox(Box&) const {
       return false;
     }
   };
-  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>,
+  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Adaptor>,
                                                     Adaptor, 3, std::uint32_t>;
 
-  static void sort_ties_by_index(std::size_t n, std::uint32_t* idx, double* d2) {
+  static Adaptor centred_copy(std::span<const Vec3> points, Vec3& centre) {
+    Vec3 low = points.empty() ? Vec3{} : points[0];
+    Vec3 high = low;
+    for (const Vec3& p : points) {
+      low = {std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z)};
+      high = {std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z)};
+    }
+    centre = (low + high) * 0.5;
+    Adaptor adaptor;
+    adaptor.coordinates.resize(3 * points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      adaptor.coordinates[3 * i] = static_cast<float>(points[i].x - centre.x);
+      adaptor.coordinates[3 * i + 1] = static_cast<float>(points[i].y - centre.y);
+      adaptor.coordinates[3 * i + 2] = static_cast<float>(points[i].z - centre.z);
+    }
+    return adaptor;
+  }
+
+  static void sort_ties_by_index(std::size_t n, std::uint32_t* idx, float* d2) {
     // Insertion sort on (distance, index): the lists are short and almost sorted already.
     for (std::size_t i = 1; i < n; ++i) {
       const std::uint32_t ki = idx[i];
-      const double kd = d2[i];
+      const float kd = d2[i];
       std::size_t j = i;
       while (j > 0 && (d2[j - 1] > kd || (d2[j - 1] == kd && idx[j - 1] > ki))) {
         idx[j] = idx[j - 1];
@@ -73,6 +97,7 @@ class PointKdTree {
     }
   }
 
+  Vec3 centre_;  // declared before adaptor_, which is built from it
   Adaptor adaptor_;
   Index index_;
 };

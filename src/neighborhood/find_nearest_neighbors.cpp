@@ -18,7 +18,7 @@ NearestNeighborLists find_nearest_neighbors(const PointCloud& cloud, std::size_t
   {
     // Self is among the k + 1 nearest (distance 0) unless k + 1 duplicates tie with it.
     std::vector<std::uint32_t> found(k + 1);
-    std::vector<double> d2(k + 1);
+    std::vector<float> d2(k + 1);
 #pragma omp for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
       const auto self = static_cast<std::uint32_t>(i);

@@ -17,7 +17,7 @@ std::vector<std::uint32_t> partition_by_edge_radius(std::span<const Vec3> positi
   UnionFind sets(n);
   if (n >= 2) {
     const PointKdTree tree(positions);
-    std::vector<std::pair<std::uint32_t, double>> found;
+    std::vector<std::pair<std::uint32_t, float>> found;
     for (std::size_t i = 0; i < n; ++i) {
       const double radius = cut_factor * static_cast<double>(crossings[i].edge_length);
       tree.within(positions[i], radius, found);

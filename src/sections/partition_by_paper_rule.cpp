@@ -21,7 +21,7 @@ std::vector<std::uint32_t> partition_by_paper_rule(std::span<const Vec3> positio
     std::vector<double> nearest_d2(2 * n, 0.0);
     std::vector<double> second_distance(n, 0.0);
     std::uint32_t found[3];
-    double d2[3];
+    float d2[3];
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t got = tree.nearest(positions[i], 3, found, d2);
       std::size_t written = 0;
