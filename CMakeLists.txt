@@ -39,7 +39,8 @@ endif()
 configure_file(include/geoskel/version.hpp.in ${PROJECT_BINARY_DIR}/include/geoskel/version.hpp @ONLY)
 
 # One folder a pipeline stage; see docs/ and include/geoskel/ for the order.
-set(GEOSKEL_STAGES read neighborhood geodesic source levels sections link refine write pipeline)
+set(GEOSKEL_STAGES read neighborhood geodesic source levels sections link refine write pipeline
+                   evaluate)
 set(GEOSKEL_SOURCES)
 foreach(stage IN LISTS GEOSKEL_STAGES)
   file(GLOB stage_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${stage}/*.cpp)
@@ -66,6 +67,6 @@ if(GEOSKEL_BUILD_TESTS)
   add_subdirectory(examples)
 endif()
 
-if(GEOSKEL_BUILD_BENCH)
-  add_subdirectory(bench)
+if(GEOSKEL_BUILD_BENCH AND GEOSKEL_BUILD_TESTS)
+  add_subdirectory(bench)  # uses the synthetic-shape generator of tests/support
 endif()
