@@ -39,7 +39,7 @@ endif()
 configure_file(include/geoskel/version.hpp.in ${PROJECT_BINARY_DIR}/include/geoskel/version.hpp @ONLY)
 
 # One folder a pipeline stage; see docs/ and include/geoskel/ for the order.
-set(GEOSKEL_STAGES read neighborhood geodesic source levels sections link refine write pipeline
+set(GEOSKEL_STAGES read outliers neighborhood geodesic source levels sections link refine write pipeline
                    evaluate)
 set(GEOSKEL_SOURCES)
 foreach(stage IN LISTS GEOSKEL_STAGES)

@@ -41,6 +41,11 @@ void print_summary(const ExtractOptions& options, const PointCloud& cloud, const
        << ", " << result.skeleton.size() << " nodes, " << count_branch_nodes(result.skeleton)
        << " branch nodes";
   if (result.components.size() > 1) line << ", " << result.components.size() << " components";
+  if (result.outlier_count > 0) line << ", " << result.outlier_count << " outliers left out";
+  if (result.dropped_component_count > 0) {
+    line << ", " << result.dropped_component_count << " tiny components ("
+         << result.dropped_component_points << " points) left out";
+  }
   line.precision(3);
   line << std::fixed << ", " << seconds << " s -> " << options.output << "\n";
   std::cerr << line.str();
@@ -104,6 +109,20 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
   cmd->add_flag("--paper", options.paper,
                 "The method as published: --sections paper, --min-neighbors 5, no spur "
                 "pruning, no cap trimming, no branch placement (for comparison)");
+  cmd->add_option("--outlier-ratio", p.outliers.local_ratio,
+                  "Drop points whose k-th neighbour is this many times farther than their "
+                  "neighbours'; 0 keeps every point")
+      ->capture_default_str();
+  cmd->add_option("--outlier-global-ratio", p.outliers.global_ratio,
+                  "... or this many times farther than the cloud's median")
+      ->capture_default_str();
+  cmd->add_option("--max-edge-ratio", p.max_edge_ratio,
+                  "Cut graph edges longer than this many n-th-neighbour distances at either end; "
+                  "0 keeps the paper's graph")
+      ->capture_default_str();
+  cmd->add_option("--min-component-points", p.min_component_points,
+                  "Leave out components smaller than this (0 = 2 (n + 1), 1 = keep all)")
+      ->capture_default_str();
   cmd->add_option("--threads", p.threads, "Worker threads; 0 = all cores")->capture_default_str();
   cmd->add_flag("-q,--quiet", options.quiet, "No summary line on stderr");
   return cmd;

@@ -27,8 +27,14 @@ struct NeighborhoodGraph {
 /// the floor gets the floor; one connected only at 14 gets 14). Uses one k-d tree, queried in
 /// parallel; the result does not depend on the thread count. Throws Error(kBadGeometry) with fewer
 /// than neighbor_count + 1 points.
+///
+/// With max_edge_ratio > 0, an edge longer than max_edge_ratio times the n-th neighbour distance
+/// of either endpoint is left out: the link from a stray point to a dense surface (the stray
+/// point's neighbours are far, the surface point's are near), the short-cut that would carry a
+/// geodesic across the shape. 0 keeps the paper's graph.
 NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
-                                           int min_neighbor_count, int max_neighbor_count);
+                                           int min_neighbor_count, int max_neighbor_count,
+                                           double max_edge_ratio = 0.0);
 
 /// Mean length of the graph's edges (0 for a graph without edges).
 double mean_edge_length(const NeighborhoodGraph& graph);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "geoskel/outliers.hpp"
 #include "geoskel/vec3.hpp"
 
 namespace geoskel {
@@ -53,6 +54,13 @@ std::string to_string(SectionRule rule);
 /// Every parameter of extract_skeleton. The default-constructed value is the documented
 /// default: the command line's --help and the JSON report read their defaults from here.
 struct Params {
+  /// Stray points removed before anything else (see OutlierOptions); they get no node.
+  OutlierOptions outliers;
+  /// Connected components with fewer points than this are left out (and counted): detached
+  /// specks and clumps of stray points. 0 means 2 (n + 1); 1 keeps every component. Components
+  /// sampled 4x more sparsely than the largest (stray points near only each other) are left
+  /// out too, unless this is 1. The largest component is always kept.
+  int min_component_points = 0;
   /// n in the paper: order of the neighborhood graph N(X, n). 0 chooses it: the smallest n
   /// from min_neighbor_count up that reaches the fewest connected components seen at
   /// max_neighbor_count.
@@ -64,6 +72,10 @@ struct Params {
   int min_neighbor_count = 10;
   /// Cap for the automatic choice of n.
   int max_neighbor_count = 24;
+  /// Graph edges longer than this many times the n-th neighbour distance at either end are
+  /// left out (see build_neighborhood_graph): stray points lose their links to the surface.
+  /// 0 keeps the paper's graph.
+  double max_edge_ratio = 3.0;
   /// k in the paper: number of level sets per component. 0 applies the paper's rule,
   /// d_max divided by the mean edge length of the neighborhood graph.
   int level_count = 0;

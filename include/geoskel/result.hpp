@@ -41,6 +41,11 @@ struct Result {
   Params params;
   std::vector<ComponentReport> components;
   double mean_edge_length = 0.0;
+  /// Input points left out as outliers, and points of tiny components left out (with the
+  /// number of such components). Their labels have node -1.
+  std::uint32_t outlier_count = 0;
+  std::uint32_t dropped_component_points = 0;
+  std::uint32_t dropped_component_count = 0;
   std::vector<StageTiming> timings;
 };
 

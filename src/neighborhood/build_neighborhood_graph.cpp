@@ -41,15 +41,40 @@ int smallest_order_reaching(const std::vector<std::size_t>& counts, int first, s
   return static_cast<int>(counts.size()) - 1;
 }
 
+/// The n-th neighbour distance of every point, its local sampling distance.
+std::vector<float> nth_neighbor_distance(const PointCloud& cloud,
+                                         const detail::NearestNeighborLists& lists, std::size_t n) {
+  std::vector<float> out(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    out[i] = static_cast<float>(
+        distance(cloud.points[i], cloud.points[lists.indices[i * lists.row_length + n - 1]]));
+  }
+  return out;
+}
+
 /// Symmetric CSR of the order-n graph: row i holds the n nearest of i and every j that has i
-/// among its n nearest, sorted by index, without repeats.
+/// among its n nearest, sorted by index, without repeats; minus the edges too long for the
+/// scale at one end (max_edge_ratio > 0).
 NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
-                                  const detail::NearestNeighborLists& lists, int n) {
+                                  const detail::NearestNeighborLists& lists, int n,
+                                  double max_edge_ratio) {
   const std::size_t count = cloud.size();
   const auto order = static_cast<std::size_t>(n);
-  std::vector<std::uint32_t> degree(count, static_cast<std::uint32_t>(order));
+  const std::vector<float> scale =
+      max_edge_ratio > 0.0 ? nth_neighbor_distance(cloud, lists, order) : std::vector<float>{};
+  // j is among the n nearest of i, so the edge is within i's own scale: only j's can cut it.
+  auto kept = [&](std::size_t i, std::uint32_t j) {
+    return max_edge_ratio <= 0.0 || distance(cloud.points[i], cloud.points[j]) <=
+                                        max_edge_ratio * static_cast<double>(scale[j]);
+  };
+  std::vector<std::uint32_t> degree(count, 0);
   for (std::size_t i = 0; i < count; ++i) {
-    for (std::size_t r = 0; r < order; ++r) ++degree[lists.indices[i * lists.row_length + r]];
+    for (std::size_t r = 0; r < order; ++r) {
+      const std::uint32_t j = lists.indices[i * lists.row_length + r];
+      if (!kept(i, j)) continue;
+      ++degree[i];
+      ++degree[j];
+    }
   }
   std::vector<std::uint64_t> start(count + 1, 0);
   for (std::size_t i = 0; i < count; ++i) start[i + 1] = start[i] + degree[i];
@@ -61,6 +86,7 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
   for (std::size_t i = 0; i < count; ++i) {
     for (std::size_t r = 0; r < order; ++r) {
       const std::uint32_t j = lists.indices[i * lists.row_length + r];
+      if (!kept(i, j)) continue;
       raw[fill[i]++] = j;
       raw[fill[j]++] = static_cast<std::uint32_t>(i);
     }
@@ -99,7 +125,8 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
 }  // namespace
 
 NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
-                                           int min_neighbor_count, int max_neighbor_count) {
+                                           int min_neighbor_count, int max_neighbor_count,
+                                           double max_edge_ratio) {
   const std::size_t count = cloud.size();
   if (count < 2) {
     throw Error(ErrorKind::kBadGeometry,
@@ -114,7 +141,7 @@ NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor
     }
     const auto lists =
         detail::find_nearest_neighbors(cloud, static_cast<std::size_t>(neighbor_count));
-    return symmetric_graph(cloud, lists, neighbor_count);
+    return symmetric_graph(cloud, lists, neighbor_count, max_edge_ratio);
   }
   const int cap = std::max(1, std::min(max_neighbor_count, largest_possible));
   const int first = std::max(1, std::min(min_neighbor_count, cap));
@@ -129,7 +156,7 @@ NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor
   } else if (counts[static_cast<std::size_t>(n)] > 1) {
     n = smallest_order_reaching(counts, first, counts.back());
   }
-  return symmetric_graph(cloud, lists, n);
+  return symmetric_graph(cloud, lists, n, max_edge_ratio);
 }
 
 double mean_edge_length(const NeighborhoodGraph& graph) {

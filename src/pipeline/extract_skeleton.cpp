@@ -15,6 +15,7 @@
 #include "geoskel/level_sets.hpp"
 #include "geoskel/link_sections.hpp"
 #include "geoskel/neighborhood_graph.hpp"
+#include "geoskel/outliers.hpp"
 #include "geoskel/refine_skeleton.hpp"
 #include "geoskel/sections.hpp"
 #include "geoskel/source.hpp"
@@ -89,37 +90,106 @@ SkeletonNode lone_node(const PointCloud& cloud, const GraphComponents& component
 
 PointCloud reordered(const PointCloud& input, const std::vector<std::uint32_t>& order) {
   PointCloud out;
-  out.points.resize(input.size());
+  out.points.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) out.points[k] = input.points[order[k]];
   return out;
 }
 
-/// A source given by input index names the same point in the reordered cloud.
-SourceSpec source_in_order(SourceSpec spec, const std::vector<std::uint32_t>& order) {
-  if (spec.kind != SourceSpec::Kind::kIndex || spec.index >= order.size()) return spec;
+/// A source given by input index names the same point in the reordered cloud; a point that
+/// was left out is replaced by the nearest point kept.
+SourceSpec source_in_order(SourceSpec spec, const PointCloud& input,
+                           const std::vector<std::uint32_t>& order) {
+  if (spec.kind != SourceSpec::Kind::kIndex || spec.index >= input.size()) return spec;
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (order[k] == spec.index) {
       spec.index = static_cast<std::uint32_t>(k);
-      break;
+      return spec;
     }
   }
+  spec.kind = SourceSpec::Kind::kCoordinate;
+  spec.coordinate = input.points[spec.index];
   return spec;
 }
 
 template <class T>
-std::vector<T> scatter(const std::vector<T>& values, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out(values.size());
+std::vector<T> scatter(const std::vector<T>& values, const std::vector<std::uint32_t>& order,
+                       std::size_t size, T left_out) {
+  std::vector<T> out(size, left_out);
   for (std::size_t k = 0; k < order.size(); ++k) out[order[k]] = values[k];
   return out;
 }
 
-PointLabels in_input_order(const PointLabels& labels, const std::vector<std::uint32_t>& order) {
+PointLabels in_input_order(const PointLabels& labels, const std::vector<std::uint32_t>& order,
+                           std::size_t size) {
   PointLabels out;
-  out.distance = scatter(labels.distance, order);
-  out.level = scatter(labels.level, order);
-  out.node = scatter(labels.node, order);
-  out.component = scatter(labels.component, order);
+  out.distance = scatter(labels.distance, order, size, -1.0);
+  out.level = scatter(labels.level, order, size, std::int32_t{-1});
+  out.node = scatter(labels.node, order, size, std::int32_t{-1});
+  out.component = scatter(labels.component, order, size, kNoVertex);
   return out;
+}
+
+/// The input indices in Morton order, outliers left out.
+std::vector<std::uint32_t> kept_in_order(const PointCloud& input, const OutlierOptions& options,
+                                         std::uint32_t& outlier_count) {
+  const std::vector<std::uint32_t> morton = detail::spatial_order(input);
+  const std::vector<bool> outlier = find_outliers(reordered(input, morton), options);
+  std::vector<std::uint32_t> kept;
+  kept.reserve(morton.size());
+  for (std::size_t k = 0; k < morton.size(); ++k) {
+    if (!outlier[k]) kept.push_back(morton[k]);
+  }
+  outlier_count = static_cast<std::uint32_t>(morton.size() - kept.size());
+  return kept;
+}
+
+/// Median edge length per component: its sampling distance.
+std::vector<double> component_spacing(const NeighborhoodGraph& graph,
+                                      const GraphComponents& components) {
+  std::vector<std::vector<double>> lengths(components.count());
+  for (std::size_t v = 0; v < graph.vertex_count(); ++v) {
+    for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) {
+      lengths[components.label[v]].push_back(graph.lengths[e]);
+    }
+  }
+  std::vector<double> spacing(components.count());
+  for (std::size_t c = 0; c < components.count(); ++c)
+    spacing[c] = detail::median_in_place(lengths[c]);
+  return spacing;
+}
+
+// A component sampled this many times more sparsely than the largest one is a clump of stray
+// points that the outlier test let through because they are only near each other, not a part
+// of the scanned surface.
+constexpr double kSparseComponentRatio = 4.0;
+
+/// Drops from `order` the components smaller than `min_points` or much sparser than the
+/// largest (never the largest itself); returns whether any was dropped.
+bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents& components,
+                           std::size_t min_points, std::vector<std::uint32_t>& order,
+                           Result& result) {
+  const auto largest = static_cast<std::uint32_t>(
+      std::max_element(components.size.begin(), components.size.end()) - components.size.begin());
+  const std::vector<double> spacing = component_spacing(graph, components);
+  std::vector<bool> tiny(components.count(), false);
+  bool any = false;
+  for (std::uint32_t c = 0; c < components.count(); ++c) {
+    const bool small = components.size[c] < min_points;
+    const bool sparse = spacing[c] > kSparseComponentRatio * spacing[largest];
+    tiny[c] = c != largest && (small || sparse);
+    if (tiny[c]) {
+      any = true;
+      ++result.dropped_component_count;
+      result.dropped_component_points += components.size[c];
+    }
+  }
+  if (!any) return false;
+  std::vector<std::uint32_t> kept;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (!tiny[components.label[k]]) kept.push_back(order[k]);
+  }
+  order = std::move(kept);
+  return true;
 }
 
 std::vector<std::int32_t> compose(const std::vector<std::int32_t>& first,
@@ -144,16 +214,34 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
   // Every stage works on the points in Morton order, where neighbours in space are neighbours
   // in memory; results are mapped back to input indices at the end. The skeleton then does
   // not depend on the order of the points in the file either.
-  const std::vector<std::uint32_t> order = detail::spatial_order(input);
-  const PointCloud cloud = reordered(input, order);
-  const SourceSpec source_spec = source_in_order(params.source, order);
-  clock.done("order");
+  // Outliers are left out here, before they can short-cut any geodesic.
+  std::vector<std::uint32_t> order = kept_in_order(input, params.outliers, result.outlier_count);
+  if (order.size() < 2) {
+    throw Error(ErrorKind::kBadGeometry, "fewer than 2 points are left after removing outliers");
+  }
+  PointCloud cloud = reordered(input, order);
+  clock.done("outliers");
 
-  const NeighborhoodGraph graph = build_neighborhood_graph(
-      cloud, params.neighbor_count, params.min_neighbor_count, params.max_neighbor_count);
+  NeighborhoodGraph graph =
+      build_neighborhood_graph(cloud, params.neighbor_count, params.min_neighbor_count,
+                               params.max_neighbor_count, params.max_edge_ratio);
+  GraphComponents components = find_connected_components(graph);
+  const std::size_t min_points = params.min_component_points > 0
+                                     ? static_cast<std::size_t>(params.min_component_points)
+                                     : 2 * static_cast<std::size_t>(graph.neighbor_count + 1);
+  // Leaving points out changes the graph, which can leave another stray clump on its own:
+  // a few rounds settle it.
+  for (int round = 0; round < 3 && min_points > 1 &&
+                      drop_stray_components(graph, components, min_points, order, result);
+       ++round) {
+    cloud = reordered(input, order);
+    graph = build_neighborhood_graph(cloud, params.neighbor_count, params.min_neighbor_count,
+                                     params.max_neighbor_count, params.max_edge_ratio);
+    components = find_connected_components(graph);
+  }
   result.params.neighbor_count = graph.neighbor_count;
   result.mean_edge_length = mean_edge_length(graph);
-  const GraphComponents components = find_connected_components(graph);
+  const SourceSpec source_spec = source_in_order(params.source, input, order);
   clock.done("neighborhood");
 
   const std::vector<std::uint32_t> sources = choose_sources(cloud, graph, components, source_spec);
@@ -199,7 +287,7 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
   }
   result.labels = in_input_order(
       detail::label_points(field, components, levels, sections, section_node, component_node),
-      order);
+      order, input.size());
   clock.done("labels");
 
   result.components.resize(components.count());

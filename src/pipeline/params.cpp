@@ -114,6 +114,9 @@ void apply_paper_method(Params& params) {
   params.spur_length = 0.0;
   params.cap_radius_ratio = 0.0;
   params.place_branch_nodes = false;
+  params.outliers.local_ratio = 0.0;
+  params.min_component_points = 1;
+  params.max_edge_ratio = 0.0;
 }
 
 void validate(const Params& p) {
@@ -134,6 +137,17 @@ void validate(const Params& p) {
     fail("--spur-length must be zero or positive");
   if (!(p.cap_radius_ratio >= 0.0 && p.cap_radius_ratio < 1.0))
     fail("--cap-radius-ratio must be in [0, 1)");
+  if (!(p.outliers.local_ratio >= 0.0 && std::isfinite(p.outliers.local_ratio)) ||
+      (p.outliers.local_ratio > 0.0 && p.outliers.local_ratio < 1.0))
+    fail("--outlier-ratio must be 0 (keep all points) or at least 1");
+  if (!(p.outliers.global_ratio >= 1.0 && std::isfinite(p.outliers.global_ratio)))
+    fail("--outlier-global-ratio must be at least 1");
+  if (p.outliers.neighbor_count < 1 || p.outliers.neighbor_count > 256)
+    fail("outlier neighbour count must be between 1 and 256");
+  if (!(p.max_edge_ratio >= 0.0 && std::isfinite(p.max_edge_ratio)) ||
+      (p.max_edge_ratio > 0.0 && p.max_edge_ratio < 1.0))
+    fail("--max-edge-ratio must be 0 (keep every edge) or at least 1");
+  if (p.min_component_points < 0) fail("--min-component-points must be zero or positive");
   if (p.threads < 0 || p.threads > 1024) fail("--threads must be 0 (all cores) or positive");
   if (p.source.kind == SourceSpec::Kind::kExtreme && (p.source.axis < 0 || p.source.axis > 2))
     fail("--source axis must be x, y or z");

@@ -69,33 +69,45 @@ BandMembers band_members(const GeodesicField& field, const LevelSets& levels,
   return bands;
 }
 
-std::vector<std::uint32_t> label_level(std::size_t level, const NeighborhoodGraph& graph,
+/// Where each vertex sits in the band of the level being labelled, valid where its stamp is
+/// that level: one per thread, reused across levels, so lookups are O(1) without a hash map.
+struct BandIndex {
+  std::vector<std::uint32_t> stamp;
+  std::vector<std::uint32_t> local;
+  explicit BandIndex(std::size_t vertex_count)
+      : stamp(vertex_count, kNoVertex), local(vertex_count) {}
+  std::int64_t find(std::uint32_t v, std::uint32_t level) const {
+    return stamp[v] == level ? static_cast<std::int64_t>(local[v]) : -1;
+  }
+};
+
+std::vector<std::uint32_t> label_level(std::uint32_t level, const NeighborhoodGraph& graph,
                                        const LevelSets& levels, const BandMembers& bands,
-                                       std::uint32_t& count) {
-  const auto first = bands.vertices.begin() + static_cast<std::ptrdiff_t>(bands.offsets[level]);
-  const auto last = bands.vertices.begin() + static_cast<std::ptrdiff_t>(bands.offsets[level + 1]);
-  const auto local = [&](std::uint32_t v) -> std::int64_t {
-    const auto it = std::lower_bound(first, last, v);
-    return it != last && *it == v ? it - first : -1;
-  };
-  UnionFind sets(static_cast<std::size_t>(last - first));
-  for (auto it = first; it != last; ++it) {
-    const std::uint32_t v = *it;
+                                       BandIndex& index, std::uint32_t& count) {
+  const std::uint32_t* first = bands.vertices.data() + bands.offsets[level];
+  const auto band_size =
+      static_cast<std::uint32_t>(bands.offsets[level + 1] - bands.offsets[level]);
+  for (std::uint32_t i = 0; i < band_size; ++i) {
+    index.stamp[first[i]] = level;
+    index.local[first[i]] = i;
+  }
+  UnionFind sets(band_size);
+  for (std::uint32_t i = 0; i < band_size; ++i) {
+    const std::uint32_t v = first[i];
     for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) {
       if (graph.targets[e] <= v) continue;
-      const std::int64_t j = local(graph.targets[e]);
-      if (j >= 0) sets.unite(static_cast<std::uint32_t>(it - first), static_cast<std::uint32_t>(j));
+      const std::int64_t j = index.find(graph.targets[e], level);
+      if (j >= 0) sets.unite(i, static_cast<std::uint32_t>(j));
     }
   }
   // Crossings take their band component; an edge too long to have an endpoint in the band is
   // a section of its own. Labels are then made dense in crossing order.
   const std::uint32_t crossing_count = levels.offsets[level + 1] - levels.offsets[level];
   std::vector<std::uint32_t> label(crossing_count);
-  const auto band_size = static_cast<std::uint32_t>(last - first);
   for (std::uint32_t i = 0; i < crossing_count; ++i) {
     const Crossing& c = levels.crossings[levels.offsets[level] + i];
-    std::int64_t j = local(c.lower);
-    if (j < 0) j = local(c.upper);
+    std::int64_t j = index.find(c.lower, level);
+    if (j < 0) j = index.find(c.upper, level);
     label[i] = j >= 0 ? sets.find(static_cast<std::uint32_t>(j)) : band_size + i;
   }
   std::vector<std::uint32_t> dense(band_size + crossing_count, kNoVertex);
@@ -117,10 +129,14 @@ std::vector<std::vector<std::uint32_t>> partition_by_graph_band(
   std::vector<std::vector<std::uint32_t>> labels(levels.level_count());
   counts.assign(levels.level_count(), 0);
   const auto level_count = static_cast<std::int64_t>(levels.level_count());
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::int64_t l = 0; l < level_count; ++l) {
-    const auto level = static_cast<std::size_t>(l);
-    labels[level] = label_level(level, graph, levels, bands, counts[level]);
+#pragma omp parallel
+  {
+    BandIndex index(field.distance.size());
+#pragma omp for schedule(dynamic, 4)
+    for (std::int64_t l = 0; l < level_count; ++l) {
+      const auto level = static_cast<std::uint32_t>(l);
+      labels[level] = label_level(level, graph, levels, bands, index, counts[level]);
+    }
   }
   return labels;
 }

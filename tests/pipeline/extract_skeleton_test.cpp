@@ -110,6 +110,35 @@ TEST(ExtractSkeleton, EveryPointBelongsToOneNodeOfItsComponent) {
   }
 }
 
+TEST(ExtractSkeleton, OutliersAreLeftOutAndCounted) {
+  // 1 % of the points uniform in the bounding box: without the filter their links short-cut
+  // the geodesic distance across the Y and the skeleton runs through empty space.
+  test::SampleOptions options;
+  options.point_count = 20000;
+  options.outlier_fraction = 0.01;
+  const auto shape =
+      test::make_synthetic_shape("y", test::y_junction(6.0, 6.0, 35.0 * kPi / 180.0, 1.0), options);
+  Result result;
+  const test::SkeletonScore score = run_and_score(shape, &result);
+  SCOPED_TRACE(test::format_score(score));
+  EXPECT_LT(score.mean_distance_r, 0.25);
+  EXPECT_LT(score.spurious_share, 0.02);
+  EXPECT_EQ(score.branch_nodes, 1u);
+  EXPECT_EQ(score.endpoints, 3u);
+  EXPECT_GT(result.outlier_count + result.dropped_component_points, 50u);
+  EXPECT_EQ(count_roots(result.skeleton), 1u);
+  std::size_t left_out = 0;
+  for (std::int32_t node : result.labels.node) left_out += node < 0 ? 1 : 0;
+  EXPECT_EQ(left_out, result.outlier_count + result.dropped_component_points);
+  // The paper's graph, without the filter, is thrown across the shape.
+  Params paper;
+  apply_paper_method(paper);
+  paper.section_rule = SectionRule::kBand;
+  paper.min_neighbor_count = 10;
+  const test::SkeletonScore unfiltered = run_and_score(shape, nullptr, paper);
+  EXPECT_GT(unfiltered.spurious_share, 0.1) << test::format_score(unfiltered);
+}
+
 TEST(ExtractSkeleton, SeparateCloudsGiveOneTreeEach) {
   const auto a = sampled("a", test::cylinder(8.0, 1.0), 6000, 1);
   const auto b = sampled("b", test::cylinder(8.0, 1.0), 6000, 2);
