@@ -129,30 +129,82 @@ std::vector<bool> collapse_cascades(Skeleton& skeleton, double factor) {
   return keep;
 }
 
+/// A child branch's straight start: its line and radius, and how long the branch runs on.
+struct ChildFit {
+  Line line;
+  double radius = 0.0;
+  double length = 0.0;
+};
+
+double run_length(const Skeleton& skeleton, std::size_t branch,
+                  const std::vector<std::size_t>& run) {
+  double length = 0.0;
+  std::size_t previous = branch;
+  for (std::size_t node : run) {
+    length += distance(skeleton.nodes[previous].position, skeleton.nodes[node].position);
+    previous = node;
+  }
+  return length;
+}
+
+/// The first nodes of a run, over `length` of curve from its first node (the edge from the
+/// branch node into the run spans the merged zone and can be long), and at least four nodes.
+std::vector<std::size_t> leading_nodes(const Skeleton& skeleton,
+                                       const std::vector<std::size_t>& run, double length) {
+  std::vector<std::size_t> out;
+  double arc = 0.0;
+  for (std::size_t k = 0; k < run.size(); ++k) {
+    if (k > 0)
+      arc += distance(skeleton.nodes[run[k - 1]].position, skeleton.nodes[run[k]].position);
+    if (arc > length && out.size() >= 4) break;
+    out.push_back(run[k]);
+  }
+  return out;
+}
+
+/// Lines of the child branches, longest first. Children shorter than two of their radii (a
+/// stub the pruning kept) say nothing reliable about a direction and are left out while at
+/// least two real branches remain.
+std::vector<ChildFit> fit_children(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
+                                   std::size_t branch) {
+  std::vector<ChildFit> fits;
+  for (std::uint32_t child : kids.of(branch)) {
+    const std::vector<std::size_t> whole = child_run(skeleton, kids, branch, child, 1e300);
+    ChildFit fit;
+    fit.radius = median_radius(skeleton, whole);
+    fit.length = run_length(skeleton, branch, whole);
+    const std::vector<std::size_t> start = leading_nodes(skeleton, whole, 4.0 * fit.radius);
+    fit.line = fit_line(skeleton, start);
+    if (!fit.line.valid || fit.radius <= 0.0) continue;
+    // Orient away from the branch node.
+    const Vec3 along =
+        skeleton.nodes[start.back()].position - skeleton.nodes[start.front()].position;
+    if (dot(fit.line.direction, along) < 0) fit.line.direction = fit.line.direction * -1.0;
+    fits.push_back(fit);
+  }
+  std::stable_sort(fits.begin(), fits.end(),
+                   [](const ChildFit& a, const ChildFit& b) { return a.length > b.length; });
+  std::size_t real = 0;
+  while (real < fits.size() && fits[real].length >= 2.0 * fits[real].radius) ++real;
+  if (real >= 2) fits.resize(real);
+  return fits;
+}
+
 /// Moves one branch node to where its branches meet and marks the merged nodes before it.
 void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::size_t branch,
                std::vector<bool>& keep) {
+  const std::vector<ChildFit> children = fit_children(skeleton, kids, branch);
+  if (children.size() < 2) return;
   std::vector<Line> lines;
   double arm_radius = 0.0;
   double min_cos = 1.0;
-  std::vector<Vec3> directions;
-  for (std::uint32_t child : kids.of(branch)) {
-    const std::vector<std::size_t> probe = child_run(skeleton, kids, branch, child, 1e300);
-    const double r = median_radius(skeleton, probe);
-    const std::vector<std::size_t> run = child_run(skeleton, kids, branch, child, 4.0 * r);
-    Line line = fit_line(skeleton, run);
-    if (!line.valid) continue;
-    // Orient away from the branch node.
-    if (dot(line.direction,
-            skeleton.nodes[run.back()].position - skeleton.nodes[run.front()].position) < 0) {
-      line.direction = line.direction * -1.0;
+  for (std::size_t a = 0; a < children.size(); ++a) {
+    lines.push_back(children[a].line);
+    arm_radius = std::max(arm_radius, children[a].radius);
+    for (std::size_t b = 0; b < a; ++b) {
+      min_cos = std::min(min_cos, dot(children[a].line.direction, children[b].line.direction));
     }
-    for (const Vec3& d : directions) min_cos = std::min(min_cos, dot(d, line.direction));
-    directions.push_back(line.direction);
-    arm_radius = std::max(arm_radius, r);
-    lines.push_back(line);
   }
-  if (lines.size() < 2 || arm_radius <= 0.0) return;
   // The merged zone reaches about r / sin(theta) before the split, theta half the smallest angle
   // between child branches; the parent is fitted beyond it.
   const double half_angle = 0.5 * std::acos(std::clamp(min_cos, -1.0, 1.0));
@@ -162,8 +214,16 @@ void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::si
   parent_run(skeleton, kids, branch, chain, arc);
   std::vector<std::size_t> beyond;
   for (std::size_t k = 0; k < chain.size(); ++k) {
-    if (arc[k] > 1.5 * crotch && arc[k] < 1.5 * crotch + 4.0 * arm_radius)
+    if (arc[k] > 1.5 * crotch && arc[k] < 1.5 * crotch + 4.0 * arm_radius) {
       beyond.push_back(chain[k]);
+    }
+  }
+  if (beyond.size() < 3) {
+    // A short parent branch: whatever lies past the crotch itself.
+    beyond.clear();
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      if (arc[k] > crotch) beyond.push_back(chain[k]);
+    }
   }
   Line parent = fit_line(skeleton, beyond);
   if (!parent.valid) return;
