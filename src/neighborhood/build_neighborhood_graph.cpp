@@ -124,10 +124,17 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
 
 }  // namespace
 
-NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
-                                           int min_neighbor_count, int max_neighbor_count,
-                                           double max_edge_ratio) {
-  const std::size_t count = cloud.size();
+namespace detail {
+
+/// The orders the automatic choice may take, clamped to what the cloud allows.
+struct OrderRange {
+  int first = 0;        ///< smallest n tried
+  int first_query = 0;  ///< neighbours asked for first
+  int cap = 0;          ///< largest n tried
+};
+
+OrderRange order_range(std::size_t count, int neighbor_count, int min_neighbor_count,
+                       int max_neighbor_count) {
   if (count < 2) {
     throw Error(ErrorKind::kBadGeometry,
                 "a neighborhood graph needs at least 2 points, got " + std::to_string(count));
@@ -139,24 +146,55 @@ NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor
                   "--neighbors " + std::to_string(neighbor_count) + " needs at least " +
                       std::to_string(neighbor_count + 1) + " points, got " + std::to_string(count));
     }
-    const auto lists =
-        detail::find_nearest_neighbors(cloud, static_cast<std::size_t>(neighbor_count));
-    return symmetric_graph(cloud, lists, neighbor_count, max_edge_ratio);
+    return {neighbor_count, neighbor_count, neighbor_count};
   }
-  const int cap = std::max(1, std::min(max_neighbor_count, largest_possible));
-  const int first = std::max(1, std::min(min_neighbor_count, cap));
-  const int first_query = std::min(first + kFirstQueryMargin, cap);
-  auto lists = detail::find_nearest_neighbors(cloud, static_cast<std::size_t>(first_query));
-  auto counts = component_counts_by_order(lists, count, first_query);
-  int n = smallest_order_reaching(counts, first, 1);
-  if (counts[static_cast<std::size_t>(n)] > 1 && first_query < cap) {
-    lists = detail::find_nearest_neighbors(cloud, static_cast<std::size_t>(cap));
-    counts = component_counts_by_order(lists, count, cap);
-    n = smallest_order_reaching(counts, first, counts.back());
+  OrderRange range;
+  range.cap = std::max(1, std::min(max_neighbor_count, largest_possible));
+  range.first = std::max(1, std::min(min_neighbor_count, range.cap));
+  range.first_query = std::min(range.first + kFirstQueryMargin, range.cap);
+  return range;
+}
+
+std::size_t first_query_size(std::size_t count, int neighbor_count, int min_neighbor_count,
+                             int max_neighbor_count) {
+  return static_cast<std::size_t>(
+      order_range(count, neighbor_count, min_neighbor_count, max_neighbor_count).first_query);
+}
+
+NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, NearestNeighborLists lists,
+                                                int neighbor_count, int min_neighbor_count,
+                                                int max_neighbor_count, double max_edge_ratio) {
+  const std::size_t count = cloud.size();
+  const OrderRange range =
+      order_range(count, neighbor_count, min_neighbor_count, max_neighbor_count);
+  if (lists.row_length < static_cast<std::size_t>(range.first_query)) {
+    lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.first_query));
+  }
+  if (neighbor_count > 0) return symmetric_graph(cloud, lists, neighbor_count, max_edge_ratio);
+  auto counts = component_counts_by_order(lists, count, range.first_query);
+  int n = smallest_order_reaching(counts, range.first, 1);
+  if (counts[static_cast<std::size_t>(n)] > 1 && range.first_query < range.cap) {
+    if (lists.row_length < static_cast<std::size_t>(range.cap)) {
+      lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.cap));
+    }
+    counts = component_counts_by_order(lists, count, range.cap);
+    n = smallest_order_reaching(counts, range.first, counts.back());
   } else if (counts[static_cast<std::size_t>(n)] > 1) {
-    n = smallest_order_reaching(counts, first, counts.back());
+    n = smallest_order_reaching(counts, range.first, counts.back());
   }
   return symmetric_graph(cloud, lists, n, max_edge_ratio);
+}
+
+}  // namespace detail
+
+NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
+                                           int min_neighbor_count, int max_neighbor_count,
+                                           double max_edge_ratio) {
+  const std::size_t first = detail::first_query_size(cloud.size(), neighbor_count,
+                                                     min_neighbor_count, max_neighbor_count);
+  return detail::build_neighborhood_graph_from(cloud, detail::find_nearest_neighbors(cloud, first),
+                                               neighbor_count, min_neighbor_count,
+                                               max_neighbor_count, max_edge_ratio);
 }
 
 double mean_edge_length(const NeighborhoodGraph& graph) {

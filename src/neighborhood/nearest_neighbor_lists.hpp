@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "geoskel/neighborhood_graph.hpp"
 #include "geoskel/point_cloud.hpp"
 
 namespace geoskel::detail {
@@ -16,5 +17,16 @@ struct NearestNeighborLists {
 };
 
 NearestNeighborLists find_nearest_neighbors(const PointCloud& cloud, std::size_t k);
+
+/// How many neighbours build_neighborhood_graph asks for first, so that a caller who needs
+/// nearest neighbours anyway (the outlier test) can ask once for both.
+std::size_t first_query_size(std::size_t count, int neighbor_count, int min_neighbor_count,
+                             int max_neighbor_count);
+
+/// build_neighborhood_graph on lists already found (of any row length; it asks for more when
+/// the choice of n needs them).
+NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, NearestNeighborLists lists,
+                                                int neighbor_count, int min_neighbor_count,
+                                                int max_neighbor_count, double max_edge_ratio);
 
 }  // namespace geoskel::detail

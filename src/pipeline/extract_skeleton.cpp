@@ -19,6 +19,8 @@
 #include "geoskel/refine_skeleton.hpp"
 #include "geoskel/sections.hpp"
 #include "geoskel/source.hpp"
+#include "neighborhood/nearest_neighbor_lists.hpp"
+#include "outliers/find_outliers_in_lists.hpp"
 #include "pipeline/label_points.hpp"
 
 namespace geoskel {
@@ -129,18 +131,46 @@ PointLabels in_input_order(const PointLabels& labels, const std::vector<std::uin
   return out;
 }
 
-/// The input indices in Morton order, outliers left out.
-std::vector<std::uint32_t> kept_in_order(const PointCloud& input, const OutlierOptions& options,
-                                         std::uint32_t& outlier_count) {
-  const std::vector<std::uint32_t> morton = detail::spatial_order(input);
-  const std::vector<bool> outlier = find_outliers(reordered(input, morton), options);
+/// The points in Morton order with outliers left out, and the graph over them. The outlier
+/// test and the graph share one nearest-neighbour query unless outliers were found (then the
+/// graph is built again without them, so no kept point keeps a stray among its neighbours).
+struct CleanGraph {
+  std::vector<std::uint32_t> order;  // input index of each kept point, in Morton order
+  PointCloud cloud;
+  NeighborhoodGraph graph;
+};
+
+CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& result) {
+  CleanGraph out;
+  out.order = detail::spatial_order(input);
+  out.cloud = reordered(input, out.order);
+  const std::size_t k =
+      std::max(detail::first_query_size(out.cloud.size(), params.neighbor_count,
+                                        params.min_neighbor_count, params.max_neighbor_count),
+               detail::outlier_test_size(out.cloud.size(), params.outliers));
+  detail::NearestNeighborLists lists = detail::find_nearest_neighbors(out.cloud, k);
+  const std::vector<bool> outlier =
+      detail::find_outliers_in_lists(out.cloud, lists, params.outliers);
   std::vector<std::uint32_t> kept;
-  kept.reserve(morton.size());
-  for (std::size_t k = 0; k < morton.size(); ++k) {
-    if (!outlier[k]) kept.push_back(morton[k]);
+  kept.reserve(out.order.size());
+  for (std::size_t i = 0; i < out.order.size(); ++i) {
+    if (!outlier[i]) kept.push_back(out.order[i]);
   }
-  outlier_count = static_cast<std::uint32_t>(morton.size() - kept.size());
-  return kept;
+  result.outlier_count = static_cast<std::uint32_t>(out.order.size() - kept.size());
+  if (result.outlier_count == 0) {
+    out.graph = detail::build_neighborhood_graph_from(
+        out.cloud, std::move(lists), params.neighbor_count, params.min_neighbor_count,
+        params.max_neighbor_count, params.max_edge_ratio);
+    return out;
+  }
+  if (kept.size() < 2) {
+    throw Error(ErrorKind::kBadGeometry, "fewer than 2 points are left after removing outliers");
+  }
+  out.order = std::move(kept);
+  out.cloud = reordered(input, out.order);
+  out.graph = build_neighborhood_graph(out.cloud, params.neighbor_count, params.min_neighbor_count,
+                                       params.max_neighbor_count, params.max_edge_ratio);
+  return out;
 }
 
 /// Median edge length per component: its sampling distance.
@@ -215,16 +245,10 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
   // in memory; results are mapped back to input indices at the end. The skeleton then does
   // not depend on the order of the points in the file either.
   // Outliers are left out here, before they can short-cut any geodesic.
-  std::vector<std::uint32_t> order = kept_in_order(input, params.outliers, result.outlier_count);
-  if (order.size() < 2) {
-    throw Error(ErrorKind::kBadGeometry, "fewer than 2 points are left after removing outliers");
-  }
-  PointCloud cloud = reordered(input, order);
-  clock.done("outliers");
-
-  NeighborhoodGraph graph =
-      build_neighborhood_graph(cloud, params.neighbor_count, params.min_neighbor_count,
-                               params.max_neighbor_count, params.max_edge_ratio);
+  CleanGraph clean = clean_graph(input, params, result);
+  std::vector<std::uint32_t>& order = clean.order;
+  PointCloud& cloud = clean.cloud;
+  NeighborhoodGraph& graph = clean.graph;
   GraphComponents components = find_connected_components(graph);
   const std::size_t min_points = params.min_component_points > 0
                                      ? static_cast<std::size_t>(params.min_component_points)
