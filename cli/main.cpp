@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "eval_command.hpp"
 #include "exit_codes.hpp"
 #include "extract_command.hpp"
 #include "geoskel/version.hpp"
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   geoskel::cli::ExtractOptions extract;
   CLI::App* extract_command = geoskel::cli::add_extract_command(app, extract);
+  geoskel::cli::EvalOptions eval;
+  CLI::App* eval_command = geoskel::cli::add_eval_command(app, eval);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -25,5 +28,6 @@ int main(int argc, char** argv) {
     return geoskel::cli::kExitUsage;
   }
   if (extract_command->parsed()) return geoskel::cli::run_extract_command(extract);
+  if (eval_command->parsed()) return geoskel::cli::run_eval_command(eval);
   return geoskel::cli::kExitUsage;
 }

@@ -4,7 +4,8 @@ include(GoogleTest)
 # The synthetic-shape generator and the centerline metrics, shared by tests and benchmarks.
 file(GLOB GEOSKEL_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(geoskel_test_support STATIC ${GEOSKEL_TEST_SUPPORT_SOURCES})
-target_include_directories(geoskel_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(geoskel_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                       ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(geoskel_test_support PUBLIC geoskel PRIVATE geoskel_warnings)
 
 # One test file per source file, in folders that mirror src/.

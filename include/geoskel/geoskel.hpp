@@ -10,6 +10,7 @@
 #include "geoskel/params.hpp"
 #include "geoskel/point_cloud.hpp"
 #include "geoskel/read.hpp"
+#include "geoskel/outliers.hpp"
 #include "geoskel/refine_skeleton.hpp"
 #include "geoskel/result.hpp"
 #include "geoskel/sections.hpp"
@@ -18,3 +19,4 @@
 #include "geoskel/vec3.hpp"
 #include "geoskel/version.hpp"
 #include "geoskel/write.hpp"
+#include "geoskel/evaluate.hpp"

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "support/deterministic_random.hpp"
@@ -102,6 +104,15 @@ void validate(const SampleOptions& options) {
   if (!(options.outlier_fraction >= 0.0 && options.outlier_fraction <= 1.0)) {
     throw std::invalid_argument("SampleOptions: outlier_fraction must lie in [0, 1]");
   }
+  if (!(options.density_ratio >= 1.0) || !std::isfinite(options.density_ratio)) {
+    throw std::invalid_argument("SampleOptions: density_ratio must be finite and >= 1");
+  }
+  if (!(options.slice_spacing >= 0.0) || !std::isfinite(options.slice_spacing)) {
+    throw std::invalid_argument("SampleOptions: slice_spacing must be finite and >= 0");
+  }
+  if (!(options.hole_radius >= 0.0) || !std::isfinite(options.hole_radius)) {
+    throw std::invalid_argument("SampleOptions: hole_radius must be finite and >= 0");
+  }
 }
 
 void shuffle(std::vector<Vec3>& points, DeterministicRandom& random) {
@@ -112,6 +123,128 @@ void shuffle(std::vector<Vec3>& points, DeterministicRandom& random) {
 
 }  // namespace
 
+namespace {
+
+/// Salts of the independent random streams derived from SampleOptions::seed.
+constexpr std::uint64_t kHoleSalt = 0x401E;
+constexpr std::uint64_t kSpacingSalt = 0x511CE;
+
+/// Draws a candidate until one lies on the union's surface (not inside another part).
+SurfaceCandidate surface_candidate(const TubeUnion& solid, DeterministicRandom& random) {
+  for (int attempt = 0; attempt < 1000000; ++attempt) {
+    const SurfaceCandidate candidate = solid.sample_candidate(random);
+    if (candidate.in_part && !solid.strictly_inside(candidate.position)) return candidate;
+  }
+  throw std::runtime_error("sample_tube_surface: almost every candidate was rejected");
+}
+
+/// The conditions of SampleOptions beyond uniform sampling, as one accept/move step.
+class ScanConditions {
+ public:
+  ScanConditions(const Centerline& centerline, const SampleOptions& options)
+      : options_(options), holes_(surface_holes(centerline, options)) {
+    low_ = std::numeric_limits<double>::infinity();
+    high_ = -low_;
+    for (const auto& node : centerline.nodes) {
+      low_ = std::min(low_, dot(node.position, options.density_axis));
+      high_ = std::max(high_, dot(node.position, options.density_axis));
+    }
+  }
+
+  /// The kept point for this candidate, or nothing when a condition drops it.
+  std::optional<Vec3> apply(const SurfaceCandidate& candidate, DeterministicRandom& random) const {
+    if (in_hole(candidate.position) || !facing(candidate.normal)) return std::nullopt;
+    if (options_.density_ratio > 1.0 && random.uniform() >= density_weight(candidate.position)) {
+      return std::nullopt;
+    }
+    Vec3 point = candidate.position;
+    if (options_.noise > 0.0) {
+      point += candidate.normal * (options_.noise * candidate.radius * random.normal());
+    }
+    return options_.slice_spacing > 0.0 ? on_slice(point) : point;
+  }
+
+ private:
+  bool in_hole(Vec3 p) const {
+    return std::any_of(holes_.begin(), holes_.end(),
+                       [p](const SurfaceHole& h) { return distance(p, h.center) < h.radius; });
+  }
+
+  bool facing(Vec3 normal) const {
+    const Vec3 view = options_.view_direction;
+    return dot(view, view) == 0.0 || dot(normal, view) > 0.0;
+  }
+
+  /// 1 at the high end, 1 / density_ratio at the low end, exponential in between.
+  double density_weight(Vec3 p) const {
+    const double span = high_ - low_;
+    const double t =
+        span > 0.0 ? std::clamp((dot(p, options_.density_axis) - low_) / span, 0.0, 1.0) : 1.0;
+    return std::pow(options_.density_ratio, t - 1.0);
+  }
+
+  /// Points within a thin band around a slice plane, moved onto it along the axis (by at most
+  /// kSliceBand x the spacing, far below the in-slice spacing); the others are dropped. The band
+  /// keeps the points uniform by contour length, as a scanner's contour would be.
+  std::optional<Vec3> on_slice(Vec3 p) const {
+    constexpr double kSliceBand = 0.02;
+    const Vec3 axis = options_.slice_axis;
+    const double height = dot(p, axis) / options_.slice_spacing;
+    const double plane = std::round(height);
+    if (std::abs(height - plane) > kSliceBand) return std::nullopt;
+    return p + axis * ((plane - height) * options_.slice_spacing);
+  }
+
+  const SampleOptions& options_;
+  std::vector<SurfaceHole> holes_;
+  double low_ = 0.0;
+  double high_ = 0.0;
+};
+
+void append_outliers(const TubeUnion& solid, std::size_t count, DeterministicRandom& random,
+                     PointCloud& cloud) {
+  const Box& box = solid.bounds();
+  for (std::size_t i = 0; i < count; ++i) {
+    const double x = random.uniform(box.lo.x, box.hi.x);
+    const double y = random.uniform(box.lo.y, box.hi.y);
+    const double z = random.uniform(box.lo.z, box.hi.z);
+    cloud.points.push_back({x, y, z});
+  }
+}
+
+}  // namespace
+
+std::vector<SurfaceHole> surface_holes(const Centerline& centerline, const SampleOptions& options) {
+  std::vector<SurfaceHole> holes;
+  if (options.hole_count == 0) return holes;
+  const TubeUnion solid(centerline, options.cap_tips);
+  DeterministicRandom random(mixed_seed(options.seed, kHoleSalt));
+  for (std::size_t i = 0; i < options.hole_count; ++i) {
+    const SurfaceCandidate c = surface_candidate(solid, random);
+    holes.push_back({c.position, options.hole_radius * c.radius});
+  }
+  return holes;
+}
+
+double planar_scan_spacing(const Centerline& centerline, const SampleOptions& options,
+                           double ratio) {
+  constexpr int kCandidates = 20000;
+  const TubeUnion solid(centerline, options.cap_tips);
+  DeterministicRandom random(mixed_seed(options.seed, kSpacingSalt));
+  int accepted = 0;
+  double sine_sum = 0.0;
+  for (int i = 0; i < kCandidates; ++i) {
+    const SurfaceCandidate c = solid.sample_candidate(random);
+    if (!c.in_part || solid.strictly_inside(c.position)) continue;
+    ++accepted;
+    const double along = dot(c.normal, options.slice_axis);
+    sine_sum += std::sqrt(std::max(0.0, 1.0 - along * along));
+  }
+  const double area = solid.proposal_area() * accepted / kCandidates;
+  const double weighted_area = accepted > 0 ? area * sine_sum / accepted : 0.0;
+  return std::sqrt(ratio * weighted_area / static_cast<double>(options.point_count));
+}
+
 PointCloud sample_tube_surface(const Centerline& centerline, const SampleOptions& options) {
   validate(options);
   PointCloud cloud;
@@ -120,6 +253,7 @@ PointCloud sample_tube_surface(const Centerline& centerline, const SampleOptions
   if (!(solid.proposal_area() > 0.0)) {
     throw std::invalid_argument("sample_tube_surface: the centerline has no surface");
   }
+  const ScanConditions conditions(centerline, options);
   DeterministicRandom random(options.seed);
   const auto outliers = static_cast<std::size_t>(
       std::llround(options.outlier_fraction * static_cast<double>(options.point_count)));
@@ -133,20 +267,11 @@ PointCloud sample_tube_surface(const Centerline& centerline, const SampleOptions
     }
     const SurfaceCandidate candidate = solid.sample_candidate(random);
     if (!candidate.in_part || solid.strictly_inside(candidate.position)) continue;
-    Vec3 point = candidate.position;
-    if (options.noise > 0.0)
-      point += candidate.normal * (options.noise * candidate.radius * random.normal());
-    cloud.points.push_back(point);
+    if (const auto point = conditions.apply(candidate, random)) cloud.points.push_back(*point);
   }
 
   if (cloud.points.size() < options.point_count) {
-    const Box& box = solid.bounds();
-    while (cloud.points.size() < options.point_count) {
-      const double x = random.uniform(box.lo.x, box.hi.x);
-      const double y = random.uniform(box.lo.y, box.hi.y);
-      const double z = random.uniform(box.lo.z, box.hi.z);
-      cloud.points.push_back({x, y, z});
-    }
+    append_outliers(solid, options.point_count - cloud.points.size(), random, cloud);
     shuffle(cloud.points, random);  // outliers anywhere in the order, not just at the end
   }
   return cloud;
@@ -212,6 +337,23 @@ Centerline y_junction(double stem_length, double arm_length, double half_angle, 
     const Vec3 direction{side * std::sin(half_angle), 0, std::cos(half_angle)};
     append_curve(c, fork, straight(junction, junction + direction * arm_length), constant(radius));
   }
+  return c;
+}
+
+Centerline trunk_with_twig(double trunk_length, double trunk_radius, double twig_length,
+                           double twig_radius) {
+  require_positive(trunk_length, "trunk_length");
+  require_positive(trunk_radius, "trunk_radius");
+  require_positive(twig_length, "twig_length");
+  require_positive(twig_radius, "twig_radius");
+  Centerline c;
+  const Vec3 junction{0, 0, 0.5 * trunk_length};
+  const int fork = append_curve(c, -1, straight({0, 0, 0}, junction), constant(trunk_radius));
+  append_curve(c, fork, straight(junction, {0, 0, trunk_length}), constant(trunk_radius));
+  const double tilt = 50.0 * pi / 180.0;
+  const Vec3 direction{std::sin(tilt), 0, std::cos(tilt)};
+  append_curve(c, fork, straight(junction, junction + direction * twig_length),
+               constant(twig_radius));
   return c;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "geoskel/point_cloud.hpp"
+#include "geoskel/vec3.hpp"
 #include "support/centerline.hpp"
 
 // Synthetic tubular shapes with a known centerline: the ground truth of the correctness tests
@@ -24,7 +25,42 @@ struct SampleOptions {
                          ///< included): a closed surface. false leaves open tube ends.
   double outlier_fraction = 0.0;  ///< share of point_count drawn uniformly in the shape's
                                   ///< bounding box instead of on the surface, in [0, 1]
+  /// Uneven density: along density_axis the density grows exponentially from the low end of
+  /// the centerline (projected on the axis) to the high end, density_ratio times denser there.
+  /// 1 = uniform by area. >= 1.
+  double density_ratio = 1.0;
+  Vec3 density_axis{0, 0, 1};  ///< unit vector
+  /// Planar scan (CT contours): > 0 keeps points only on the planes normal to slice_axis at
+  /// k x slice_spacing (cloud units), as from parallel cross-sections; 0 = off. The spacing
+  /// that makes the in-slice spacing a given share of it is planar_scan_spacing().
+  double slice_spacing = 0.0;
+  Vec3 slice_axis{0, 0, 1};  ///< unit vector
+  /// Holes: hole_count patches of the surface left unsampled, each the points closer than
+  /// hole_radius x the local tube radius to a centre drawn on the surface (surface_holes()).
+  std::size_t hole_count = 0;
+  double hole_radius = 0.6;
+  /// One-sided scan, as from a single scanner far away in this direction: a non-zero vector
+  /// keeps only points whose outward normal has a positive component along it (back faces
+  /// unseen; other parts of the shape do not occlude). Zero = every side.
+  Vec3 view_direction{0, 0, 0};
 };
+
+/// A patch of the surface that sample_tube_surface leaves empty.
+struct SurfaceHole {
+  Vec3 center;    ///< on the surface
+  double radius;  ///< Euclidean, cloud units
+};
+
+/// The holes that sample_tube_surface cuts for these options: hole_count centres drawn
+/// uniformly by area on the surface (from the options' seed, independent of the points).
+std::vector<SurfaceHole> surface_holes(const Centerline& centerline, const SampleOptions& options);
+
+/// The slice spacing s at which a planar scan of options.point_count points has an in-slice
+/// spacing of s / ratio: s = sqrt(ratio x A' / N), A' the surface area weighted by the sine of
+/// the angle between normal and slice_axis (the contour length per unit area is that sine / s),
+/// estimated from 20,000 seeded candidates. Every other filter (holes, sides) is ignored.
+double planar_scan_spacing(const Centerline& centerline, const SampleOptions& options,
+                           double ratio = 10.0);
 
 /// A named shape: its ground-truth centerline and a cloud sampled on its surface.
 struct SyntheticShape {
@@ -67,6 +103,12 @@ Centerline half_torus(double major_radius, double tube_radius);
 /// A helix around +z starting at (helix_radius, 0, 0): `turns` turns of height `pitch` each.
 /// Keep pitch > 2 x tube_radius or the coils touch. Truth: 0 branch nodes, 2 ends.
 Centerline helix(double helix_radius, double pitch, double turns, double tube_radius);
+
+/// A thick trunk along +z from the origin (length trunk_length, radius trunk_radius) with one
+/// thin side branch (twig_length, twig_radius) leaving the trunk's axis at mid-height, 50
+/// degrees from +z toward +x: thin and thick parts in one shape. Truth: 1 branch node, 3 ends.
+Centerline trunk_with_twig(double trunk_length, double trunk_radius, double twig_length,
+                           double twig_radius);
 
 /// A stem along +z from the origin (length stem_length), then two arms of length arm_length
 /// in the xz plane, at +-half_angle (radians) from the stem's direction, from one junction

@@ -9,8 +9,8 @@
 #include <limits>
 #include <numbers>
 
+#include "evaluate/segment_index.hpp"
 #include "support/deterministic_random.hpp"
-#include "support/segment_index.hpp"
 #include "support/tube_union.hpp"
 
 namespace geoskel::test {
@@ -26,7 +26,7 @@ double brute_relative_distance(const Centerline& c, Vec3 p) {
   for (const auto& node : c.nodes) {
     if (node.parent < 0) continue;
     const auto& parent = c.nodes[static_cast<std::size_t>(node.parent)];
-    const double t = closest_parameter(parent.position, node.position, p);
+    const double t = evaluate::closest_parameter(parent.position, node.position, p);
     const double d = distance(p, lerp(parent.position, node.position, t));
     if (d < best) {
       best = d;
@@ -43,7 +43,7 @@ double brute_smallest_ratio(const Centerline& c, Vec3 p) {
   for (const auto& node : c.nodes) {
     if (node.parent < 0) continue;
     const auto& parent = c.nodes[static_cast<std::size_t>(node.parent)];
-    const double t = closest_parameter(parent.position, node.position, p);
+    const double t = evaluate::closest_parameter(parent.position, node.position, p);
     const double d = distance(p, lerp(parent.position, node.position, t));
     best = std::min(best, d / (parent.radius + (node.radius - parent.radius) * t));
   }

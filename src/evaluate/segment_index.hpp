@@ -3,10 +3,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "evaluate/box_grid.hpp"
 #include "geoskel/vec3.hpp"
-#include "support/box_grid.hpp"
 
-namespace geoskel::test {
+namespace geoskel::evaluate {
 
 /// A straight piece of a polyline tree with a radius at each end (linear in between).
 /// a == b is allowed: a point sample.
@@ -44,4 +44,4 @@ class SegmentIndex {
   BoxGrid grid_;
 };
 
-}  // namespace geoskel::test
+}  // namespace geoskel::evaluate

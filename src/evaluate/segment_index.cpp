@@ -1,9 +1,9 @@
-#include "support/segment_index.hpp"
+#include "evaluate/segment_index.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace geoskel::test {
+namespace geoskel::evaluate {
 namespace {
 
 Box box_of(Vec3 a, Vec3 b) {
@@ -58,4 +58,4 @@ NearestOnSegment SegmentIndex::nearest(Vec3 p) const {
   return result;
 }
 
-}  // namespace geoskel::test
+}  // namespace geoskel::evaluate

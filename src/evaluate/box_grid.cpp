@@ -1,9 +1,9 @@
-#include "support/box_grid.hpp"
+#include "evaluate/box_grid.hpp"
 
 #include <bit>
 #include <utility>
 
-namespace geoskel::test {
+namespace geoskel::evaluate {
 namespace {
 
 double coordinate(Vec3 v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
@@ -71,6 +71,7 @@ BoxGrid::BoxGrid(const std::vector<Box>& boxes, const std::vector<std::uint32_t>
       offsets_.push_back(static_cast<std::uint32_t>(owners_.size()));
     }
     owners_.push_back(owner);
+    owner_count_ = std::max(owner_count_, owner + 1);
   }
   offsets_.push_back(static_cast<std::uint32_t>(owners_.size()));
 
@@ -131,4 +132,4 @@ double BoxGrid::lower_bound_outside_cube(Vec3 p, std::array<long, 3> center, lon
   return std::max(bound, 0.0);
 }
 
-}  // namespace geoskel::test
+}  // namespace geoskel::evaluate

@@ -1,0 +1,133 @@
+// quality_benchmark [--quick] [--markdown FILE] [DATA_FOLDER]
+//
+// Skeleton quality of geoskel's default against the paper's method: the seeded synthetic suite
+// (shape families x scan conditions) scored against the true centerlines, a summary against
+// the targets of the quality issue, source invariance, and the real scans of DATA_FOLDER
+// (default ../shared/data; skipped with a message where absent). Prints facts; the exit status
+// is 0 whatever the scores (2 for a wrong command line).
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "configurations.hpp"
+#include "real_data.hpp"
+#include "score_rows.hpp"
+#include "source_invariance.hpp"
+#include "support/centerline_metrics.hpp"
+#include "synthetic_suite.hpp"
+
+namespace {
+
+using namespace geoskel::bench;
+
+struct Options {
+  bool quick = false;
+  std::string markdown;
+  std::string data = GEOSKEL_SHARED_DATA_DIR;
+};
+
+bool parse(int argc, char** argv, Options& options) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--quick") {
+      options.quick = true;
+    } else if (arg == "--markdown" && i + 1 < argc) {
+      options.markdown = argv[++i];
+    } else if (!arg.empty() && arg[0] != '-') {
+      options.data = arg;
+    } else {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Every case of the suite under every configuration; progress on stderr.
+std::vector<std::vector<CaseScore>> run_suite(const std::vector<Configuration>& configs,
+                                              bool quick) {
+  std::vector<std::vector<CaseScore>> scores(configs.size());
+  const auto shapes = suite_shapes(quick);
+  const auto conditions = suite_conditions(quick);
+  const std::size_t total = shapes.size() * conditions.size();
+  std::uint64_t seed = 1000;
+  for (const auto& shape : shapes) {
+    for (const auto& condition : conditions) {
+      const SyntheticCase c = make_case(shape, condition, quick, ++seed);
+      const geoskel::Skeleton truth = geoskel::test::to_skeleton(c.truth);
+      std::fprintf(stderr, "[%zu/%zu] %s / %s:", static_cast<std::size_t>(seed - 1000), total,
+                   c.shape.c_str(), c.condition.c_str());
+      for (std::size_t k = 0; k < configs.size(); ++k) {
+        const TimedSkeleton run = extract_timed(c.cloud, configs[k].params);
+        CaseScore s{
+            c.shape,     c.condition, c.cloud.size(), geoskel::score_skeleton(run.skeleton, truth),
+            run.seconds, c.clean,     run.error};
+        std::fprintf(stderr, " %s %.3f r %.1f s;", configs[k].name.c_str(), s.score.mean_distance_r,
+                     s.seconds);
+        scores[k].push_back(std::move(s));
+      }
+      std::fprintf(stderr, "\n");
+    }
+  }
+  return scores;
+}
+
+TextTable case_table(const std::string& name, const std::vector<CaseScore>& cases) {
+  TextTable table;
+  table.title = "Synthetic suite, " + name;
+  table.header = case_header();
+  for (const auto& c : cases) table.rows.push_back(case_cells(c));
+  table.notes.push_back(
+      "Distances in the truth's local radius r; cover: truth within 1 r of the skeleton; spur: "
+      "skeleton farther than 1.5 r; f/t: found/truth; br-err: mean distance of each true "
+      "junction to the nearest skeleton branch node.");
+  return table;
+}
+
+std::vector<geoskel::bench::SuiteShape> branching_shapes(bool quick) {
+  std::vector<SuiteShape> picked;
+  for (auto& shape : suite_shapes(quick)) {
+    const std::string& n = shape.name;
+    if (n == "Y" || n == "star 5" || n == "T" || n == "tree d4 s1" || n == "trunk+twig") {
+      picked.push_back(std::move(shape));
+    }
+    if (quick && !picked.empty()) break;
+  }
+  return picked;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  if (!parse(argc, argv, options)) {
+    std::cerr << "usage: quality_benchmark [--quick] [--markdown FILE] [DATA_FOLDER]\n";
+    return 2;
+  }
+  const auto configs = configurations();
+  std::vector<std::string> names;
+  for (const auto& c : configs) names.push_back(c.name);
+
+  const auto scores = run_suite(configs, options.quick);
+  std::vector<TextTable> tables;
+  tables.push_back(summary_table(names, scores));
+  tables.push_back(
+      source_invariance_table(branching_shapes(options.quick), configs, options.quick));
+  for (std::size_t k = 0; k < configs.size(); ++k) {
+    tables.push_back(case_table(names[k], scores[k]));
+  }
+  for (auto& table : real_data_tables(options.data, configs, options.quick)) {
+    tables.push_back(std::move(table));
+  }
+
+  for (const auto& table : tables) print_text(std::cout, table);
+  if (!options.markdown.empty()) {
+    std::ofstream out(options.markdown);
+    for (const auto& table : tables) print_markdown(out, table);
+    if (!out) std::cerr << "quality_benchmark: could not write " << options.markdown << "\n";
+  }
+  return 0;
+}
