@@ -14,8 +14,8 @@ std::string format_json(const Skeleton& skeleton, const Result* report);
 std::string format_skeleton_ply(const Skeleton& skeleton, const Result* report);
 std::string format_obj(const Skeleton& skeleton, const Result* report);
 
-/// "neighbor_count=8 max_neighbor_count=24 ... place_branch_nodes=true": the parameters on one line, for the
-/// comment headers of the text formats.
+/// "neighbor_count=8 max_neighbor_count=24 ... place_branch_nodes=true": the parameters on one
+/// line, for the comment headers of the text formats.
 std::string describe_params(const Params& params);
 
 }  // namespace geoskel::detail
