@@ -106,6 +106,9 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
   cmd->add_flag("--no-branch-placement", options.no_branch_placement,
                 "Keep branch nodes where the level set splits (the paper), instead of moving "
                 "them back to where the branches meet");
+  cmd->add_flag("--no-circle-fit", options.no_circle_fit,
+                "Axis points are the sections' barycenters (the paper) instead of fitted circle "
+                "centres");
   cmd->add_flag("--paper", options.paper,
                 "The method as published: --sections paper, --min-neighbors 5, no spur "
                 "pruning, no cap trimming, no branch placement (for comparison)");
@@ -134,6 +137,7 @@ int run_extract_command(ExtractOptions& options) {
     options.params.source = parse_source(options.source);
     options.params.section_rule = parse_section_rule(options.sections);
     if (options.no_branch_placement) options.params.place_branch_nodes = false;
+    if (options.no_circle_fit) options.params.fit_circles = false;
     if (options.paper) apply_paper_method(options.params);
     validate(options.params);
   } catch (const Error& e) {

@@ -19,6 +19,7 @@ struct ExtractOptions {
   bool quiet = false;
   bool paper = false;
   bool no_branch_placement = false;
+  bool no_circle_fit = false;
   Params params;
 };
 

@@ -90,6 +90,9 @@ struct Params {
   /// The split's distance threshold, as a multiple of its scale (see SectionRule): for the
   /// band, its half-width in local edge lengths.
   double cut_factor = 2.0;
+  /// Axis points by a circle fit to each section where it is trusted, instead of the
+  /// barycenter (the paper), which sits 0.64 r off the axis on a ring seen from one side.
+  bool fit_circles = true;
   /// Leaf branches shorter than this many radii of the node they hang from are pruned.
   /// 0 keeps every spur (the paper's raw output).
   double spur_length = 2.0;

@@ -107,7 +107,7 @@ Skeleton link_sections(const LevelSets& levels, const Sections& sections,
     const Section& section = sections.sections[s];
     const std::uint32_t component = levels.level_component[section.level];
     SkeletonNode& node = skeleton.nodes[s];
-    node.position = section.centroid;
+    node.position = section.centre;
     node.radius = section.radius;
     node.parent = parent[s];
     node.level = static_cast<std::int32_t>(section.level - levels.component_first_level[component]);

@@ -276,8 +276,9 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
   const LevelSets levels =
       extract_level_sets(graph, field, components, {params.level_count, params.alpha, params.beta});
   clock.done("levels");
-  const Sections sections = split_sections(cloud, graph, components, field, levels,
-                                           params.section_rule, params.cut_factor);
+  const Sections sections =
+      split_sections(cloud, graph, components, field, levels, params.section_rule,
+                     params.cut_factor, params.fit_circles);
   clock.done("sections");
 
   Skeleton skeleton = link_sections(levels, sections, field);

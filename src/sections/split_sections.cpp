@@ -5,6 +5,7 @@
 
 #include "detail/median.hpp"
 #include "geoskel/sections.hpp"
+#include "sections/fit_section_circle.hpp"
 #include "sections/level_partition.hpp"
 
 namespace geoskel {
@@ -16,7 +17,8 @@ struct LevelSections {
 };
 
 std::vector<Section> summarize(std::uint32_t level, std::span<const Vec3> positions,
-                               const std::vector<std::uint32_t>& label, std::uint32_t count) {
+                               const std::vector<std::uint32_t>& label, std::uint32_t count,
+                               bool fit_circles) {
   std::vector<Section> sections(count);
   for (std::size_t i = 0; i < positions.size(); ++i) {
     Section& s = sections[label[i]];
@@ -27,6 +29,7 @@ std::vector<Section> summarize(std::uint32_t level, std::span<const Vec3> positi
   for (std::uint32_t s = 0; s < count; ++s) {
     sections[s].level = level;
     sections[s].centroid = sections[s].centroid / static_cast<double>(sections[s].crossing_count);
+    sections[s].centre = sections[s].centroid;
     spread[s].reserve(sections[s].crossing_count);
   }
   for (std::size_t i = 0; i < positions.size(); ++i) {
@@ -34,12 +37,22 @@ std::vector<Section> summarize(std::uint32_t level, std::span<const Vec3> positi
   }
   // The median rather than the mean: a few crossings on a stray edge must not inflate it.
   for (std::uint32_t s = 0; s < count; ++s) sections[s].radius = detail::median_in_place(spread[s]);
+  if (!fit_circles) return sections;
+  std::vector<std::vector<Vec3>> members(count);
+  for (std::size_t i = 0; i < positions.size(); ++i) members[label[i]].push_back(positions[i]);
+  for (std::uint32_t s = 0; s < count; ++s) {
+    const detail::SectionCircle circle =
+        detail::fit_section_circle(members[s], sections[s].centroid, sections[s].radius);
+    sections[s].centre = circle.centre;
+    sections[s].radius = circle.radius;
+  }
   return sections;
 }
 
 LevelSections split_level(const PointCloud& cloud, const LevelSets& levels, std::uint32_t level,
                           SectionRule rule, double cut_factor,
-                          std::vector<std::uint32_t> band_label, std::uint32_t band_count) {
+                          std::vector<std::uint32_t> band_label, std::uint32_t band_count,
+                          bool fit_circles) {
   const std::span<const Crossing> crossings(levels.crossings.data() + levels.offsets[level],
                                             levels.offsets[level + 1] - levels.offsets[level]);
   std::vector<Vec3> positions(crossings.size());
@@ -63,7 +76,7 @@ LevelSections split_level(const PointCloud& cloud, const LevelSets& levels, std:
       out.label = detail::partition_by_shared_vertex(crossings, count);
       break;
   }
-  out.sections = summarize(level, positions, out.label, count);
+  out.sections = summarize(level, positions, out.label, count, fit_circles);
   return out;
 }
 
@@ -76,7 +89,8 @@ Vec3 crossing_position(const PointCloud& cloud, const Crossing& crossing) {
 
 Sections split_sections(const PointCloud& cloud, const NeighborhoodGraph& graph,
                         const GraphComponents& components, const GeodesicField& field,
-                        const LevelSets& levels, SectionRule rule, double cut_factor) {
+                        const LevelSets& levels, SectionRule rule, double cut_factor,
+                        bool fit_circles) {
   const auto level_count = static_cast<std::int64_t>(levels.level_count());
   std::vector<LevelSections> per_level(levels.level_count());
   // The band rule labels all levels at once (it shares one pass over the vertices).
@@ -91,7 +105,7 @@ Sections split_sections(const PointCloud& cloud, const NeighborhoodGraph& graph,
     per_level[static_cast<std::size_t>(l)] =
         split_level(cloud, levels, static_cast<std::uint32_t>(l), rule, cut_factor,
                     std::move(band_labels[static_cast<std::size_t>(l)]),
-                    band_counts[static_cast<std::size_t>(l)]);
+                    band_counts[static_cast<std::size_t>(l)], fit_circles);
   }
   // Concatenate in level order: the same result whatever the thread schedule was.
   Sections out;

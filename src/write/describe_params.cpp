@@ -25,6 +25,11 @@ std::string describe_params(const Params& params) {
   field("spur_length", params.spur_length);
   field("cap_radius_ratio", params.cap_radius_ratio);
   out += params.place_branch_nodes ? " place_branch_nodes=true" : " place_branch_nodes=false";
+  out += params.fit_circles ? " fit_circles=true" : " fit_circles=false";
+  field("max_edge_ratio", params.max_edge_ratio);
+  field("outlier_ratio", params.outliers.local_ratio);
+  field("outlier_global_ratio", params.outliers.global_ratio);
+  field("min_component_points", params.min_component_points);
   // No thread count: the output bytes must not depend on it.
   return out;
 }

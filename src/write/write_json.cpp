@@ -55,6 +55,13 @@ void append_params(std::string& out, const Result& report) {
   append_member(out, "cap_radius_ratio", params.cap_radius_ratio);
   out +=
       params.place_branch_nodes ? ",\"place_branch_nodes\":true" : ",\"place_branch_nodes\":false";
+  out += params.fit_circles ? ",\"fit_circles\":true" : ",\"fit_circles\":false";
+  append_member(out, "max_edge_ratio", params.max_edge_ratio);
+  append_member(out, "outlier_ratio", params.outliers.local_ratio);
+  append_member(out, "outlier_global_ratio", params.outliers.global_ratio);
+  append_member(out, "min_component_points", params.min_component_points);
+  append_member(out, "outliers_left_out", report.outlier_count);
+  append_member(out, "component_points_left_out", report.dropped_component_points);
   // The thread count is left out on purpose: the output bytes must not depend on it.
   out += ",\"components\":[";
   for (std::size_t c = 0; c < report.components.size(); ++c) {

@@ -29,7 +29,7 @@ void expect_linked_by_levels(const Stages& s, const Sections& sections, const Sk
     const Section& section = sections.sections[j];
     const std::uint32_t component = s.levels.level_component[section.level];
     const std::uint32_t first_level = s.levels.component_first_level[component];
-    EXPECT_EQ(node.position, section.centroid);
+    EXPECT_EQ(node.position, section.centre);
     EXPECT_EQ(node.radius, section.radius);
     EXPECT_EQ(node.component, component);
     EXPECT_EQ(node.level, static_cast<std::int32_t>(section.level - first_level));

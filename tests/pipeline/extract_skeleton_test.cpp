@@ -139,6 +139,22 @@ TEST(ExtractSkeleton, OutliersAreLeftOutAndCounted) {
   EXPECT_GT(unfiltered.spurious_share, 0.1) << test::format_score(unfiltered);
 }
 
+TEST(ExtractSkeleton, ATubeSeenFromOneSideKeepsItsAxis) {
+  // A single scanner position sees half of every ring: the barycenter of a half ring lies
+  // 2r/pi = 0.64 r off the axis, the fitted circle's centre on it.
+  test::SampleOptions options;
+  options.point_count = 20000;
+  options.view_direction = {1.0, 0.3, 0.2};
+  const auto shape = test::make_synthetic_shape("cylinder", test::cylinder(10.0, 1.0), options);
+  const test::SkeletonScore fitted = run_and_score(shape);
+  EXPECT_LT(fitted.mean_distance_r, 0.35) << test::format_score(fitted);
+  EXPECT_EQ(fitted.endpoints, 2u) << test::format_score(fitted);
+  Params barycenters;
+  barycenters.fit_circles = false;
+  const test::SkeletonScore plain = run_and_score(shape, nullptr, barycenters);
+  EXPECT_GT(plain.mean_distance_r, 0.5) << test::format_score(plain);
+}
+
 TEST(ExtractSkeleton, SeparateCloudsGiveOneTreeEach) {
   const auto a = sampled("a", test::cylinder(8.0, 1.0), 6000, 1);
   const auto b = sampled("b", test::cylinder(8.0, 1.0), 6000, 2);

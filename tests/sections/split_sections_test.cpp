@@ -22,7 +22,8 @@ Sections split(const Stages& s, SectionRule rule, double cut_factor = 2.0) {
 double axis_distance(const Vec3& p, double axis_x) { return std::hypot(p.x - axis_x, p.y); }
 
 /// Structural invariants: sections in level order, level_offsets and crossing_section agree,
-/// centroid and radius are the mean and the (lower) median distance of the section's crossings.
+/// centroid is the mean of the section's crossings, radius the (lower) median distance of the
+/// crossings to the section's centre (the fitted circle's, or the centroid).
 void expect_consistent(const Stages& s, const Sections& sections) {
   const LevelSets& levels = s.levels;
   ASSERT_EQ(sections.level_offsets.size(), levels.level_count() + 1);
@@ -56,7 +57,7 @@ void expect_consistent(const Stages& s, const Sections& sections) {
   for (std::size_t c = 0; c < levels.crossings.size(); ++c) {
     const std::uint32_t sec = sections.crossing_section[c];
     spread[sec].push_back(
-        distance(crossing_position(s.cloud, levels.crossings[c]), sections.sections[sec].centroid));
+        distance(crossing_position(s.cloud, levels.crossings[c]), sections.sections[sec].centre));
   }
   for (std::size_t j = 0; j < sections.sections.size(); ++j) {
     const Section& section = sections.sections[j];
@@ -67,6 +68,8 @@ void expect_consistent(const Stages& s, const Sections& sections) {
     EXPECT_NEAR(section.centroid.z, mean.z, 1e-9);
     std::sort(spread[j].begin(), spread[j].end());
     EXPECT_DOUBLE_EQ(section.radius, spread[j][(spread[j].size() - 1) / 2]);
+    // A fitted centre stays within one radius of the barycenter (the fit's own guard).
+    EXPECT_LE(distance(section.centre, section.centroid), section.radius + 1e-9);
   }
 }
 

@@ -27,7 +27,9 @@ TEST(WriteJson, ParamsHoldEveryParameterAndTheReport) {
        {"\"neighbor_count\":8", "\"min_neighbor_count\":6", "\"max_neighbor_count\":20",
         "\"level_count\":40", "\"alpha\":0.05", "\"beta\":0.9", "\"source\":\"lowest-z\"",
         "\"sections\":\"paper\"", "\"cut_factor\":1.25", "\"spur_length\":3",
-        "\"cap_radius_ratio\":0.85", "\"place_branch_nodes\":true",
+        "\"cap_radius_ratio\":0.85", "\"place_branch_nodes\":true", "\"fit_circles\":true",
+        "\"max_edge_ratio\":3", "\"outlier_ratio\":3", "\"outlier_global_ratio\":20",
+        "\"min_component_points\":0",
         "\"components\":[\n{\"points\":1000,\"source\":17,\"max_distance\":12.5,"
         "\"level_count\":40,\"nodes\":3}]",
         "\"mean_edge_length\":0.3125"})

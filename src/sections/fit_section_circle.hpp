@@ -1,0 +1,19 @@
+#pragma once
+
+#include <span>
+
+#include "geoskel/vec3.hpp"
+
+namespace geoskel::detail {
+
+struct SectionCircle {
+  Vec3 centre;
+  double radius = 0.0;  ///< median distance of the points to the centre
+  bool fitted = false;  ///< false: the fit was not trusted and centre is the barycenter
+};
+
+/// A least-squares circle through a section's points, in their best-fit plane; falls back to
+/// the barycenter and `spread` when the points do not look like an arc of a tube.
+SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread);
+
+}  // namespace geoskel::detail
