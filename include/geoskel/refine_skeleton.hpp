@@ -32,6 +32,10 @@ std::vector<std::int32_t> trim_tip_caps(Skeleton& skeleton, double ratio);
 /// roots, roots and children in their old order). Returns, per old node, its new index.
 std::vector<std::int32_t> order_parents_first(Skeleton& skeleton);
 
+/// The node map of two refinements in a row: first[i] then second[...]; -1 stays -1.
+std::vector<std::int32_t> compose_node_maps(const std::vector<std::int32_t>& first,
+                                            const std::vector<std::int32_t>& second);
+
 /// Keeps the nodes with keep[i] true, in their order; a removed node's children hang from its
 /// nearest kept ancestor. Returns, per old node, the new index of itself or of that ancestor
 /// (-1 when no ancestor is kept).

@@ -222,15 +222,6 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
   return true;
 }
 
-std::vector<std::int32_t> compose(const std::vector<std::int32_t>& first,
-                                  const std::vector<std::int32_t>& second) {
-  std::vector<std::int32_t> out(first.size());
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    out[i] = first[i] < 0 ? -1 : second[static_cast<std::size_t>(first[i])];
-  }
-  return out;
-}
-
 }  // namespace
 
 Result extract_skeleton(const PointCloud& input, const Params& params) {
@@ -294,11 +285,11 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
     }
   }
   std::vector<std::int32_t> remap = prune_spurs(skeleton, params.spur_length);
-  if (params.place_branch_nodes) remap = compose(remap, place_branch_nodes(skeleton));
+  if (params.place_branch_nodes) remap = compose_node_maps(remap, place_branch_nodes(skeleton));
   if (params.cap_radius_ratio > 0.0) {
-    remap = compose(remap, trim_tip_caps(skeleton, params.cap_radius_ratio));
+    remap = compose_node_maps(remap, trim_tip_caps(skeleton, params.cap_radius_ratio));
   }
-  remap = compose(remap, order_parents_first(skeleton));
+  remap = compose_node_maps(remap, order_parents_first(skeleton));
   clock.done("refine");
 
   std::vector<std::int32_t> section_node(

@@ -42,4 +42,13 @@ std::vector<std::int32_t> keep_nodes(Skeleton& skeleton, const std::vector<bool>
   return stand_in;
 }
 
+std::vector<std::int32_t> compose_node_maps(const std::vector<std::int32_t>& first,
+                                            const std::vector<std::int32_t>& second) {
+  std::vector<std::int32_t> out(first.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    out[i] = first[i] < 0 ? -1 : second[static_cast<std::size_t>(first[i])];
+  }
+  return out;
+}
+
 }  // namespace geoskel

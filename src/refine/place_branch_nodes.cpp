@@ -249,15 +249,6 @@ void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::si
   if (first_kept != branch) skeleton.nodes[branch].radius = skeleton.nodes[first_kept].radius;
 }
 
-std::vector<std::int32_t> compose(const std::vector<std::int32_t>& first,
-                                  const std::vector<std::int32_t>& second) {
-  std::vector<std::int32_t> out(first.size());
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    out[i] = first[i] < 0 ? -1 : second[static_cast<std::size_t>(first[i])];
-  }
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton) {
@@ -267,7 +258,7 @@ std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton) {
   for (std::size_t b = 0; b < skeleton.size(); ++b) {
     if (kids.count(b) >= 2 && skeleton.nodes[b].parent >= 0) place_one(skeleton, kids, b, keep);
   }
-  return compose(remap, keep_nodes(skeleton, keep));
+  return compose_node_maps(remap, keep_nodes(skeleton, keep));
 }
 
 }  // namespace geoskel

@@ -66,15 +66,6 @@ bool mark_spurs(const Skeleton& skeleton, double spur_length, std::vector<bool>&
   return any;
 }
 
-std::vector<std::int32_t> compose(const std::vector<std::int32_t>& first,
-                                  const std::vector<std::int32_t>& second) {
-  std::vector<std::int32_t> out(first.size());
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    out[i] = first[i] < 0 ? -1 : second[static_cast<std::size_t>(first[i])];
-  }
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::int32_t> prune_spurs(Skeleton& skeleton, double spur_length) {
@@ -84,7 +75,7 @@ std::vector<std::int32_t> prune_spurs(Skeleton& skeleton, double spur_length) {
   for (;;) {
     std::vector<bool> keep(skeleton.size(), true);
     if (!mark_spurs(skeleton, spur_length, keep)) return remap;
-    remap = compose(remap, keep_nodes(skeleton, keep));
+    remap = compose_node_maps(remap, keep_nodes(skeleton, keep));
   }
 }
 
