@@ -7,6 +7,8 @@
 #include <concepts>
 #include <string>
 
+#include "geoskel/vec3.hpp"
+
 namespace geoskel::detail {
 
 inline void append_number(std::string& out, double value) {
@@ -20,6 +22,15 @@ void append_number(std::string& out, Integer value) {
   char buffer[24];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   out.append(buffer, result.ptr);
+}
+
+/// "x y z" of a point, space-separated, as every text format here writes it.
+inline void append_point(std::string& out, const Vec3& p) {
+  append_number(out, p.x);
+  out += ' ';
+  append_number(out, p.y);
+  out += ' ';
+  append_number(out, p.z);
 }
 
 }  // namespace geoskel::detail

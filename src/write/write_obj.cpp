@@ -14,11 +14,7 @@ std::string format_obj(const Skeleton& skeleton, const Result* report) {
   out.reserve(out.size() + skeleton.size() * 64);
   for (const SkeletonNode& node : skeleton.nodes) {
     out += "v ";
-    append_number(out, node.position.x);
-    out += ' ';
-    append_number(out, node.position.y);
-    out += ' ';
-    append_number(out, node.position.z);
+    append_point(out, node.position);
     out += '\n';
   }
   for (std::size_t i = 0; i < skeleton.size(); ++i) {

@@ -25,11 +25,7 @@ std::string format_skeleton_ply(const Skeleton& skeleton, const Result* report) 
   out += "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
   out.reserve(out.size() + skeleton.size() * 72);
   for (const SkeletonNode& node : skeleton.nodes) {
-    append_number(out, node.position.x);
-    out += ' ';
-    append_number(out, node.position.y);
-    out += ' ';
-    append_number(out, node.position.z);
+    append_point(out, node.position);
     out += ' ';
     append_number(out, node.radius);
     out += '\n';

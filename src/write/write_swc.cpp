@@ -20,11 +20,7 @@ std::string format_swc(const Skeleton& skeleton, const Result* report) {
     const SkeletonNode& node = skeleton.nodes[i];
     append_number(out, i + 1);
     out += " 0 ";
-    append_number(out, node.position.x);
-    out += ' ';
-    append_number(out, node.position.y);
-    out += ' ';
-    append_number(out, node.position.z);
+    append_point(out, node.position);
     out += ' ';
     append_number(out, node.radius);
     out += ' ';
