@@ -222,6 +222,50 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
   return true;
 }
 
+/// Leaves out tiny and sparse components (see drop_stray_components), rebuilding the graph
+/// without them; returns the components of the final graph.
+GraphComponents leave_out_stray_components(const PointCloud& input, const Params& params,
+                                           CleanGraph& clean, Result& result) {
+  GraphComponents components = find_connected_components(clean.graph);
+  const std::size_t min_points = params.min_component_points > 0
+                                     ? static_cast<std::size_t>(params.min_component_points)
+                                     : 2 * static_cast<std::size_t>(clean.graph.neighbor_count + 1);
+  // Leaving points out changes the graph, which can leave another stray clump on its own:
+  // a few rounds settle it.
+  for (int round = 0;
+       round < 3 && min_points > 1 &&
+       drop_stray_components(clean.graph, components, min_points, clean.order, result);
+       ++round) {
+    clean.cloud = reordered(input, clean.order);
+    clean.graph =
+        build_neighborhood_graph(clean.cloud, params.neighbor_count, params.min_neighbor_count,
+                                 params.max_neighbor_count, params.max_edge_ratio);
+    components = find_connected_components(clean.graph);
+  }
+  return components;
+}
+
+/// The refine stage in order; returns the map from linked nodes to final nodes.
+std::vector<std::int32_t> refine(Skeleton& skeleton, const Params& params) {
+  std::vector<std::int32_t> remap = prune_spurs(skeleton, params.spur_length);
+  if (params.place_branch_nodes) remap = compose_node_maps(remap, place_branch_nodes(skeleton));
+  if (params.cap_radius_ratio > 0.0) {
+    remap = compose_node_maps(remap, trim_tip_caps(skeleton, params.cap_radius_ratio));
+  }
+  return compose_node_maps(remap, order_parents_first(skeleton));
+}
+
+/// The first root of every component. Points below the first level (and any whose section was
+/// trimmed at the root end) belong to it.
+std::vector<std::int32_t> root_per_component(const Skeleton& skeleton, std::size_t count) {
+  std::vector<std::int32_t> root(count, -1);
+  for (std::size_t i = skeleton.size(); i-- > 0;) {
+    if (skeleton.nodes[i].parent < 0)
+      root[skeleton.nodes[i].component] = static_cast<std::int32_t>(i);
+  }
+  return root;
+}
+
 }  // namespace
 
 Result extract_skeleton(const PointCloud& input, const Params& params) {
@@ -240,20 +284,7 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
   std::vector<std::uint32_t>& order = clean.order;
   PointCloud& cloud = clean.cloud;
   NeighborhoodGraph& graph = clean.graph;
-  GraphComponents components = find_connected_components(graph);
-  const std::size_t min_points = params.min_component_points > 0
-                                     ? static_cast<std::size_t>(params.min_component_points)
-                                     : 2 * static_cast<std::size_t>(graph.neighbor_count + 1);
-  // Leaving points out changes the graph, which can leave another stray clump on its own:
-  // a few rounds settle it.
-  for (int round = 0; round < 3 && min_points > 1 &&
-                      drop_stray_components(graph, components, min_points, order, result);
-       ++round) {
-    cloud = reordered(input, order);
-    graph = build_neighborhood_graph(cloud, params.neighbor_count, params.min_neighbor_count,
-                                     params.max_neighbor_count, params.max_edge_ratio);
-    components = find_connected_components(graph);
-  }
+  GraphComponents components = leave_out_stray_components(input, params, clean, result);
   result.params.neighbor_count = graph.neighbor_count;
   result.mean_edge_length = mean_edge_length(graph);
   const SourceSpec source_spec = source_in_order(params.source, input, order);
@@ -277,30 +308,17 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
 
   // Components without a single level get a lone node at the end of the list.
   const std::size_t section_count = skeleton.size();
-  std::vector<std::int32_t> component_node(components.count(), -1);
   for (std::uint32_t c = 0; c < components.count(); ++c) {
     if (levels.component_first_level[c] == levels.component_first_level[c + 1]) {
-      component_node[c] = static_cast<std::int32_t>(skeleton.size());
       skeleton.nodes.push_back(lone_node(cloud, components, c));
     }
   }
-  std::vector<std::int32_t> remap = prune_spurs(skeleton, params.spur_length);
-  if (params.place_branch_nodes) remap = compose_node_maps(remap, place_branch_nodes(skeleton));
-  if (params.cap_radius_ratio > 0.0) {
-    remap = compose_node_maps(remap, trim_tip_caps(skeleton, params.cap_radius_ratio));
-  }
-  remap = compose_node_maps(remap, order_parents_first(skeleton));
+  const std::vector<std::int32_t> remap = refine(skeleton, params);
   clock.done("refine");
 
-  std::vector<std::int32_t> section_node(
+  const std::vector<std::int32_t> section_node(
       remap.begin(), remap.begin() + static_cast<std::ptrdiff_t>(section_count));
-  // Points below the first level (and any whose section was trimmed at the root end) belong
-  // to their component's root.
-  std::fill(component_node.begin(), component_node.end(), -1);
-  for (std::size_t i = skeleton.size(); i-- > 0;) {
-    if (skeleton.nodes[i].parent < 0)
-      component_node[skeleton.nodes[i].component] = static_cast<std::int32_t>(i);
-  }
+  const std::vector<std::int32_t> component_node = root_per_component(skeleton, components.count());
   result.labels = in_input_order(
       detail::label_points(field, components, levels, sections, section_node, component_node),
       order, input.size());
