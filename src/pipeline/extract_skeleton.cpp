@@ -173,6 +173,18 @@ CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& re
   return out;
 }
 
+/// Mean length of each vertex's edges: its local sampling distance.
+std::vector<float> mean_incident_length(const NeighborhoodGraph& graph) {
+  std::vector<float> out(graph.vertex_count(), 0.0F);
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    double sum = 0.0;
+    for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) sum += graph.lengths[e];
+    const std::uint32_t degree = graph.offsets[v + 1] - graph.offsets[v];
+    out[v] = degree > 0 ? static_cast<float>(sum / degree) : 0.0F;
+  }
+  return out;
+}
+
 /// Median edge length per component: its sampling distance.
 std::vector<double> component_spacing(const NeighborhoodGraph& graph,
                                       const GraphComponents& components) {
@@ -213,11 +225,23 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
       result.dropped_component_points += components.size[c];
     }
   }
-  if (!any) return false;
+  // A stray clump can also hang on to the surface by an edge or two: its points are sampled
+  // as sparsely as a stray component's, and are left out (as outliers) the same way.
+  const std::vector<float> scale = mean_incident_length(graph);
+  std::vector<float> sorted = scale;
+  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), middle, sorted.end());
+  const double typical = *middle;
   std::vector<std::uint32_t> kept;
   for (std::size_t k = 0; k < order.size(); ++k) {
-    if (!tiny[components.label[k]]) kept.push_back(order[k]);
+    const bool sparse_point = scale[k] > kSparseComponentRatio * typical;
+    if (sparse_point && !tiny[components.label[k]]) {
+      ++result.outlier_count;
+      any = true;
+    }
+    if (!tiny[components.label[k]] && !sparse_point) kept.push_back(order[k]);
   }
+  if (!any) return false;
   order = std::move(kept);
   return true;
 }
