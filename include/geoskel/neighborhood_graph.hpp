@@ -39,6 +39,9 @@ NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor
 /// Mean length of the graph's edges (0 for a graph without edges).
 double mean_edge_length(const NeighborhoodGraph& graph);
 
+/// Mean length of each vertex's edges: the local sampling distance (0 for an isolated vertex).
+std::vector<float> vertex_spacing(const NeighborhoodGraph& graph);
+
 /// Connected components of a graph, labelled 0.. in order of their smallest vertex.
 struct GraphComponents {
   std::vector<std::uint32_t> label;  ///< per vertex

@@ -197,6 +197,17 @@ NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor
                                                max_neighbor_count, max_edge_ratio);
 }
 
+std::vector<float> vertex_spacing(const NeighborhoodGraph& graph) {
+  std::vector<float> out(graph.vertex_count(), 0.0F);
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    double sum = 0.0;
+    for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) sum += graph.lengths[e];
+    const std::uint32_t degree = graph.offsets[v + 1] - graph.offsets[v];
+    out[v] = degree > 0 ? static_cast<float>(sum / degree) : 0.0F;
+  }
+  return out;
+}
+
 double mean_edge_length(const NeighborhoodGraph& graph) {
   if (graph.lengths.empty()) return 0.0;
   double sum = 0.0;

@@ -173,18 +173,6 @@ CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& re
   return out;
 }
 
-/// Mean length of each vertex's edges: its local sampling distance.
-std::vector<float> mean_incident_length(const NeighborhoodGraph& graph) {
-  std::vector<float> out(graph.vertex_count(), 0.0F);
-  for (std::size_t v = 0; v < out.size(); ++v) {
-    double sum = 0.0;
-    for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) sum += graph.lengths[e];
-    const std::uint32_t degree = graph.offsets[v + 1] - graph.offsets[v];
-    out[v] = degree > 0 ? static_cast<float>(sum / degree) : 0.0F;
-  }
-  return out;
-}
-
 /// Median edge length per component: its sampling distance.
 std::vector<double> component_spacing(const NeighborhoodGraph& graph,
                                       const GraphComponents& components) {
@@ -227,7 +215,7 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
   }
   // A stray clump can also hang on to the surface by an edge or two: its points are sampled
   // as sparsely as a stray component's, and are left out (as outliers) the same way.
-  const std::vector<float> scale = mean_incident_length(graph);
+  const std::vector<float> scale = vertex_spacing(graph);
   std::vector<float> sorted = scale;
   const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
   std::nth_element(sorted.begin(), middle, sorted.end());

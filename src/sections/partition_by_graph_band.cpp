@@ -15,18 +15,6 @@
 namespace geoskel::detail {
 namespace {
 
-/// Mean length of each vertex's edges: the local sampling distance.
-std::vector<float> local_edge_length(const NeighborhoodGraph& graph) {
-  std::vector<float> out(graph.vertex_count(), 0.0F);
-  for (std::size_t v = 0; v < out.size(); ++v) {
-    double sum = 0.0;
-    for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) sum += graph.lengths[e];
-    const std::uint32_t degree = graph.offsets[v + 1] - graph.offsets[v];
-    out[v] = degree > 0 ? static_cast<float>(sum / degree) : 0.0F;
-  }
-  return out;
-}
-
 /// Per level, the sorted vertices of its band (CSR).
 struct BandMembers {
   std::vector<std::uint64_t> offsets;
@@ -124,7 +112,7 @@ std::vector<std::uint32_t> label_level(std::uint32_t level, const NeighborhoodGr
 std::vector<std::vector<std::uint32_t>> partition_by_graph_band(
     const NeighborhoodGraph& graph, const GraphComponents& components, const GeodesicField& field,
     const LevelSets& levels, double cut_factor, std::vector<std::uint32_t>& counts) {
-  const std::vector<float> scale = local_edge_length(graph);
+  const std::vector<float> scale = vertex_spacing(graph);
   const BandMembers bands = band_members(field, levels, components.label, scale, cut_factor);
   std::vector<std::vector<std::uint32_t>> labels(levels.level_count());
   counts.assign(levels.level_count(), 0);
