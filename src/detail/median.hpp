@@ -5,12 +5,25 @@
 
 namespace geoskel::detail {
 
-/// Median of the values (the lower middle one for an even count); 0 for none. Reorders them.
-inline double median_in_place(std::vector<double>& values) {
+/// The element of rank `rank` of the values (0 for none). Reorders them.
+template <class T>
+double element_of_rank(std::vector<T>& values, std::size_t rank) {
   if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>((values.size() - 1) / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
+  const auto at = values.begin() + static_cast<std::ptrdiff_t>(rank);
+  std::nth_element(values.begin(), at, values.end());
+  return static_cast<double>(*at);
+}
+
+/// Median of the values (the lower middle one for an even count); 0 for none. Reorders them.
+template <class T>
+double median_in_place(std::vector<T>& values) {
+  return values.empty() ? 0.0 : element_of_rank(values, (values.size() - 1) / 2);
+}
+
+/// Median of the values (the upper middle one for an even count); 0 for none. Reorders them.
+template <class T>
+double upper_median_in_place(std::vector<T>& values) {
+  return element_of_rank(values, values.size() / 2);
 }
 
 }  // namespace geoskel::detail

@@ -217,9 +217,7 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
   // as sparsely as a stray component's, and are left out (as outliers) the same way.
   const std::vector<float> scale = vertex_spacing(graph);
   std::vector<float> sorted = scale;
-  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-  std::nth_element(sorted.begin(), middle, sorted.end());
-  const double typical = *middle;
+  const double typical = detail::upper_median_in_place(sorted);
   std::vector<std::uint32_t> kept;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const bool sparse_point = scale[k] > kSparseComponentRatio * typical;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
 #include "refine/skeleton_children.hpp"
 
@@ -85,9 +86,7 @@ void parent_run(const Skeleton& skeleton, const detail::SkeletonChildren& kids, 
 double median_radius(const Skeleton& skeleton, const std::vector<std::size_t>& nodes) {
   std::vector<double> r;
   for (std::size_t i : nodes) r.push_back(skeleton.nodes[i].radius);
-  if (r.empty()) return 0.0;
-  std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
-  return r[r.size() / 2];
+  return detail::upper_median_in_place(r);
 }
 
 /// Least-squares point nearest to all lines; false when they are (nearly) parallel.

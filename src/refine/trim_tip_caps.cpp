@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
 #include "refine/skeleton_children.hpp"
 
@@ -35,13 +36,6 @@ std::vector<std::size_t> end_run(const Skeleton& skeleton, const detail::Skeleto
   return run;
 }
 
-double median_of(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
-
 /// Marks the cap nodes at one end: from the end inward, while the radius stays below `ratio`
 /// times the median radius of the run's inner half.
 void mark_cap(const Skeleton& skeleton, const std::vector<std::size_t>& run, double ratio,
@@ -50,7 +44,7 @@ void mark_cap(const Skeleton& skeleton, const std::vector<std::size_t>& run, dou
   std::vector<double> inner;
   for (std::size_t k = run.size() / 2; k < run.size(); ++k)
     inner.push_back(skeleton.nodes[run[k]].radius);
-  const double reference = median_of(inner);
+  const double reference = detail::upper_median_in_place(inner);
   for (std::size_t k = 0; k < run.size() / 2; ++k) {
     if (skeleton.nodes[run[k]].radius >= ratio * reference) break;
     keep[run[k]] = false;
@@ -70,7 +64,8 @@ std::vector<std::int32_t> trim_tip_caps(Skeleton& skeleton, double ratio) {
     std::vector<double> radii;
     for (std::size_t k : end_run(skeleton, kids, i, 1e300))
       radii.push_back(skeleton.nodes[k].radius);
-    mark_cap(skeleton, end_run(skeleton, kids, i, 4.0 * median_of(radii)), ratio, keep);
+    mark_cap(skeleton, end_run(skeleton, kids, i, 4.0 * detail::upper_median_in_place(radii)),
+             ratio, keep);
   }
   return keep_nodes(skeleton, keep);
 }
