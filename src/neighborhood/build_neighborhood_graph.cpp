@@ -52,6 +52,28 @@ std::vector<float> nth_neighbor_distance(const PointCloud& cloud,
   return out;
 }
 
+/// Per point and rank r < n, whether the edge to its r-th neighbour j is longer than
+/// max_edge_ratio times j's n-th neighbour distance (j is among i's n nearest, so the edge is
+/// within i's own scale: only j's can cut it). Empty when max_edge_ratio is 0: nothing is cut.
+std::vector<char> edges_to_cut(const PointCloud& cloud, const detail::NearestNeighborLists& lists,
+                               std::size_t n, double max_edge_ratio) {
+  if (max_edge_ratio <= 0.0) return {};
+  const std::vector<float> scale = nth_neighbor_distance(cloud, lists, n);
+  std::vector<char> cut(cloud.size() * n, 0);
+  const auto signed_count = static_cast<std::int64_t>(cloud.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    for (std::size_t r = 0; r < n; ++r) {
+      const std::uint32_t j = lists.indices[i * lists.row_length + r];
+      const bool too_long = distance(cloud.points[i], cloud.points[j]) >
+                            max_edge_ratio * static_cast<double>(scale[j]);
+      cut[i * n + r] = too_long ? 1 : 0;
+    }
+  }
+  return cut;
+}
+
 /// Symmetric CSR of the order-n graph: row i holds the n nearest of i and every j that has i
 /// among its n nearest, sorted by index, without repeats; minus the edges too long for the
 /// scale at one end (max_edge_ratio > 0).
@@ -60,18 +82,13 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
                                   double max_edge_ratio) {
   const std::size_t count = cloud.size();
   const auto order = static_cast<std::size_t>(n);
-  const std::vector<float> scale =
-      max_edge_ratio > 0.0 ? nth_neighbor_distance(cloud, lists, order) : std::vector<float>{};
-  // j is among the n nearest of i, so the edge is within i's own scale: only j's can cut it.
-  auto kept = [&](std::size_t i, std::uint32_t j) {
-    return max_edge_ratio <= 0.0 || distance(cloud.points[i], cloud.points[j]) <=
-                                        max_edge_ratio * static_cast<double>(scale[j]);
-  };
+  const std::vector<char> cut = edges_to_cut(cloud, lists, order, max_edge_ratio);
+  auto kept = [&](std::size_t i, std::size_t r) { return cut.empty() || cut[i * order + r] == 0; };
   std::vector<std::uint32_t> degree(count, 0);
   for (std::size_t i = 0; i < count; ++i) {
     for (std::size_t r = 0; r < order; ++r) {
       const std::uint32_t j = lists.indices[i * lists.row_length + r];
-      if (!kept(i, j)) continue;
+      if (!kept(i, r)) continue;
       ++degree[i];
       ++degree[j];
     }
@@ -86,7 +103,7 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
   for (std::size_t i = 0; i < count; ++i) {
     for (std::size_t r = 0; r < order; ++r) {
       const std::uint32_t j = lists.indices[i * lists.row_length + r];
-      if (!kept(i, j)) continue;
+      if (!kept(i, r)) continue;
       raw[fill[i]++] = j;
       raw[fill[j]++] = static_cast<std::uint32_t>(i);
     }
