@@ -1,9 +1,9 @@
 // `geoskel eval` as a user runs it: the metrics on stdout, one stderr line and exit 1 on a bad
 // file, exit 2 on a bad command line.
 
+#include "cli/cli_test_fixture.hpp"
+
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -15,47 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class EvalCommand : public ::testing::Test {
+class EvalCommand : public geoskel::test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("geoskel_eval_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  void write(const std::string& name, const std::string& bytes) const {
-    std::ofstream out(path(name), std::ios::binary);
-    out << bytes;
-  }
-
-  static std::string slurp(const std::string& file) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
-  /// Runs geoskel with `args`; returns the exit status and fills stdout_ and stderr_.
-  int run(const std::string& args) {
-    const std::string command = std::string(GEOSKEL_CLI_PATH) + " " + args + " >" +
-                                path("stdout.txt") + " 2>" + path("stderr.txt");
-    const int status = std::system(command.c_str());
-    stdout_ = slurp(path("stdout.txt"));
-    stderr_ = slurp(path("stderr.txt"));
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  int lines_of_stderr() const {
-    int lines = 0;
-    for (const char c : stderr_) lines += c == '\n' ? 1 : 0;
-    return lines;
-  }
-
   /// A straight chain along z from 0 to 10 with 11 nodes of radius `radius`, x offset `x`.
   static std::string chain_swc(double x, double radius) {
     std::ostringstream out;
@@ -64,10 +25,6 @@ class EvalCommand : public ::testing::Test {
     }
     return out.str();
   }
-
-  fs::path dir_;
-  std::string stdout_;
-  std::string stderr_;
 };
 
 TEST_F(EvalCommand, PrintsTheMetricsInTheReferencesRadii) {

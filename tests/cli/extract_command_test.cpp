@@ -1,8 +1,9 @@
 // The command line as a user runs it: exit status, the one line on stderr, and no output file
 // left behind on failure.
 
+#include "cli/cli_test_fixture.hpp"
+
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -16,43 +17,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class ExtractCommand : public ::testing::Test {
+class ExtractCommand : public geoskel::test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("geoskel_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  void write(const std::string& name, const std::string& bytes) const {
-    std::ofstream out(path(name), std::ios::binary);
-    out << bytes;
-  }
-
-  /// Runs geoskel with `args`; returns the exit status and fills stderr_.
-  int run(const std::string& args) {
-    const std::string err = path("stderr.txt");
-    const std::string command =
-        std::string(GEOSKEL_CLI_PATH) + " " + args + " >" + path("stdout.txt") + " 2>" + err;
-    const int status = std::system(command.c_str());
-    std::ifstream in(err);
-    std::stringstream text;
-    text << in.rdbuf();
-    stderr_ = text.str();
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  int lines_of_stderr() const {
-    int lines = 0;
-    for (char c : stderr_) lines += c == '\n' ? 1 : 0;
-    return lines;
-  }
-
   /// A failing run: status 1 (or `expected`), one stderr line naming `named`, no output.
   void expect_clean_failure(const std::string& args, const std::string& named, int expected = 1) {
     const int status = run("extract " + args);
@@ -76,9 +42,6 @@ class ExtractCommand : public ::testing::Test {
     for (const auto& p : cloud.points) out << p.x << " " << p.y << " " << p.z << "\n";
     return out.str();
   }
-
-  fs::path dir_;
-  std::string stderr_;
 };
 
 TEST_F(ExtractCommand, WritesTheSkeletonAndASummaryLine) {
@@ -123,14 +86,8 @@ TEST_F(ExtractCommand, OutputBytesDoNotDependOnThreads) {
   ASSERT_EQ(run("extract " + path("tube.xyz") + " -o " + path("two.json") + " -q --threads 2"), 0);
   ASSERT_EQ(run("extract " + path("tube.xyz") + " -o " + path("again.json") + " -q --threads 2"),
             0);
-  auto slurp = [&](const std::string& name) {
-    std::ifstream in(path(name), std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  EXPECT_EQ(slurp("one.json"), slurp("two.json"));
-  EXPECT_EQ(slurp("two.json"), slurp("again.json"));
+  EXPECT_EQ(slurp(path("one.json")), slurp(path("two.json")));
+  EXPECT_EQ(slurp(path("two.json")), slurp(path("again.json")));
 }
 
 TEST_F(ExtractCommand, HelpAndVersion) {
