@@ -39,8 +39,9 @@ endif()
 configure_file(include/geoskel/version.hpp.in ${PROJECT_BINARY_DIR}/include/geoskel/version.hpp @ONLY)
 
 # One folder a pipeline stage; see docs/ and include/geoskel/ for the order.
+# After the pipeline: the tree cut into branches, measurements, tubes and pictures of the result.
 set(GEOSKEL_STAGES read outliers neighborhood geodesic source levels sections link refine write pipeline
-                   evaluate)
+                   evaluate branches measure tubes view render)
 set(GEOSKEL_SOURCES)
 foreach(stage IN LISTS GEOSKEL_STAGES)
   file(GLOB stage_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${stage}/*.cpp)

@@ -20,5 +20,6 @@
 #include "geoskel/extract_skeleton.hpp"
 #include "geoskel/write.hpp"
 #include "geoskel/evaluate.hpp"
+#include "geoskel/branches.hpp"
 #include "geoskel/version.hpp"
 // clang-format on
