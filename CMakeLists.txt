@@ -40,7 +40,7 @@ configure_file(include/geoskel/version.hpp.in ${PROJECT_BINARY_DIR}/include/geos
 
 # One folder a pipeline stage; see docs/ and include/geoskel/ for the order.
 # After the pipeline: the tree cut into branches, measurements, tubes and pictures of the result.
-set(GEOSKEL_STAGES read outliers neighborhood geodesic source levels sections link refine write pipeline
+set(GEOSKEL_STAGES read outliers neighborhood geodesic source levels sections link refine smooth write pipeline
                    evaluate branches measure tubes view render)
 set(GEOSKEL_SOURCES)
 foreach(stage IN LISTS GEOSKEL_STAGES)

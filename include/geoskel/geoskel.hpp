@@ -17,6 +17,7 @@
 #include "geoskel/sections.hpp"
 #include "geoskel/link_sections.hpp"
 #include "geoskel/refine_skeleton.hpp"
+#include "geoskel/smooth_skeleton.hpp"
 #include "geoskel/extract_skeleton.hpp"
 #include "geoskel/write.hpp"
 #include "geoskel/evaluate.hpp"

@@ -102,6 +102,12 @@ struct Params {
   /// Move branch nodes back to where the branches meet (see place_branch_nodes); false keeps
   /// the paper's placement at the first level that splits.
   bool place_branch_nodes = true;
+  /// Each branch replaced by a smoothing spline resampled at this spacing (cloud units; see
+  /// smooth_skeleton). 0 keeps one node per section, as the paper does.
+  double smooth_spacing = 0.0;
+  /// Score the fit of the skeleton's tubes to the input points (see fit_score.hpp): per-point
+  /// distances in PointLabels::fit_distance, the summary in Result::fit. false skips it.
+  bool compute_fit = true;
   /// Worker threads; 0 uses every core. The output does not depend on it.
   int threads = 0;
 };

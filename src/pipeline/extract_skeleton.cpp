@@ -17,6 +17,7 @@
 #include "geoskel/neighborhood_graph.hpp"
 #include "geoskel/outliers.hpp"
 #include "geoskel/refine_skeleton.hpp"
+#include "geoskel/smooth_skeleton.hpp"
 #include "geoskel/sections.hpp"
 #include "geoskel/source.hpp"
 #include "neighborhood/nearest_neighbor_lists.hpp"
@@ -262,7 +263,10 @@ std::vector<std::int32_t> refine(Skeleton& skeleton, const Params& params) {
   if (params.cap_radius_ratio > 0.0) {
     remap = compose_node_maps(remap, trim_tip_caps(skeleton, params.cap_radius_ratio));
   }
-  return compose_node_maps(remap, order_parents_first(skeleton));
+  remap = compose_node_maps(remap, order_parents_first(skeleton));
+  if (params.smooth_spacing > 0.0)
+    remap = compose_node_maps(remap, smooth_skeleton(skeleton, params.smooth_spacing));
+  return remap;
 }
 
 /// The first root of every component. Points below the first level (and any whose section was

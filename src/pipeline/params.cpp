@@ -148,6 +148,8 @@ void validate(const Params& p) {
   if (!(p.max_edge_ratio >= 0.0 && std::isfinite(p.max_edge_ratio)) ||
       (p.max_edge_ratio > 0.0 && p.max_edge_ratio < 1.0))
     fail("--max-edge-ratio must be 0 (keep every edge) or at least 1");
+  if (!(p.smooth_spacing >= 0.0 && std::isfinite(p.smooth_spacing)))
+    fail("--smooth must be 0 (off) or a positive spacing");
   if (p.min_component_points < 0) fail("--min-component-points must be zero or positive");
   if (p.threads < 0 || p.threads > 1024) fail("--threads must be 0 (all cores) or positive");
   if (p.source.kind == SourceSpec::Kind::kExtreme && (p.source.axis < 0 || p.source.axis > 2))

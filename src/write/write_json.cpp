@@ -59,6 +59,7 @@ void append_params(std::string& out, const Result& report) {
   append_member(out, "max_edge_ratio", params.max_edge_ratio);
   append_member(out, "outlier_ratio", params.outliers.local_ratio);
   append_member(out, "outlier_global_ratio", params.outliers.global_ratio);
+  append_member(out, "smooth_spacing", params.smooth_spacing);
   append_member(out, "min_component_points", params.min_component_points);
   append_member(out, "outliers_left_out", report.outlier_count);
   append_member(out, "component_points_left_out", report.dropped_component_points);
