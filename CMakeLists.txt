@@ -48,25 +48,32 @@ foreach(stage IN LISTS GEOSKEL_STAGES)
   list(APPEND GEOSKEL_SOURCES ${stage_sources})
 endforeach()
 
-add_library(geoskel ${GEOSKEL_SOURCES})
+add_library(geoskel STATIC ${GEOSKEL_SOURCES})  # cmake/install.cmake adds the shared twin
 add_library(geoskel::geoskel ALIAS geoskel)
 target_include_directories(geoskel
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(geoskel PRIVATE nanoflann::nanoflann Eigen3::Eigen OpenMP::OpenMP_CXX
-                                      geoskel_warnings)
+# Header-only and build-only dependencies stay out of the installed package (BUILD_INTERFACE).
+target_link_libraries(geoskel PRIVATE $<BUILD_INTERFACE:nanoflann::nanoflann>
+                                      $<BUILD_INTERFACE:Eigen3::Eigen> OpenMP::OpenMP_CXX
+                                      $<BUILD_INTERFACE:geoskel_warnings>)
 
 file(GLOB GEOSKEL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
 add_executable(geoskel_cli ${GEOSKEL_CLI_SOURCES})
 set_target_properties(geoskel_cli PROPERTIES OUTPUT_NAME geoskel RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(geoskel_cli PRIVATE geoskel CLI11::CLI11 OpenMP::OpenMP_CXX geoskel_warnings)
 
+include(cmake/install.cmake)  # shared library, headers, CLI, CMake and pkg-config packages
+include(cmake/view_assets.cmake)  # three.js inlined into the viewer page; zlib
+
 if(GEOSKEL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(examples)
 endif()
+
+add_subdirectory(python)  # the Python module, when GEOSKEL_BUILD_PYTHON
 
 if(GEOSKEL_BUILD_BENCH AND GEOSKEL_BUILD_TESTS)
   add_subdirectory(bench)  # uses the synthetic-shape generator of tests/support

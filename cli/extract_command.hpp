@@ -2,7 +2,10 @@
 
 // `geoskel extract`: read a cloud, extract its skeleton, write it.
 
+#include <cstddef>
+#include <ostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -11,15 +14,27 @@
 namespace geoskel::cli {
 
 struct ExtractOptions {
-  std::string input;
+  std::vector<std::string> inputs;  ///< as given: one file, or several files and folders (batch)
+  std::string input;                ///< the one file being run
+  std::string out_dir;              ///< --out-dir: batch mode's output folder
+  int jobs = 0;                     ///< --jobs: files at once in batch mode, 0 = automatic
   std::string output;
   std::string labels;
+  std::string tubes;          ///< tube mesh path (.obj, .ply, .stl), empty for none
+  std::string input_format;   ///< --format: the input's format, needed for "-" (stdin)
+  std::string columns;        ///< --columns: text input's x, y, z columns (names or indices)
+  std::string output_format;  ///< --format-out: the skeleton format for "-o -" (stdout)
+  std::string branches;       ///< --branches: per-branch polylines JSON path, empty for none
+  std::string view;           ///< --view: viewer page (.html), empty for none
+  std::string stages;         ///< --stages: folder for the stage pictures, empty for none
+  bool no_fit = false;
   std::string source = to_string(Params{}.source);
   std::string sections = to_string(Params{}.section_rule);
   bool quiet = false;
   bool paper = false;
   bool no_branch_placement = false;
   bool no_circle_fit = false;
+  bool no_contour_bridges = false;
   Params params;
 };
 
@@ -28,5 +43,19 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options);
 
 /// Runs it; returns the exit status. Prints one line on stderr on failure.
 int run_extract_command(ExtractOptions& options);
+
+/// What one file gave, for batch mode's report.
+struct FileReport {
+  std::size_t points = 0;
+  std::size_t nodes = 0;
+  std::size_t branch_nodes = 0;
+};
+
+/// The work of one file, shared by single and batch mode: reads options.input, extracts and
+/// writes options.output and the other outputs, with options.params already parsed. Notes,
+/// the summary line (unless quiet) and the one error line go to `messages`; returns the exit
+/// status and fills `report` on success.
+int extract_file(const ExtractOptions& options, std::ostream& messages,
+                 FileReport* report = nullptr);
 
 }  // namespace geoskel::cli

@@ -8,6 +8,10 @@
 #include "exit_codes.hpp"
 #include "extract_command.hpp"
 #include "geoskel/version.hpp"
+#include "render_command.hpp"
+#include "stats_command.hpp"
+#include "tubes_command.hpp"
+#include "view_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -20,6 +24,14 @@ int main(int argc, char** argv) {
   CLI::App* extract_command = geoskel::cli::add_extract_command(app, extract);
   geoskel::cli::EvalOptions eval;
   CLI::App* eval_command = geoskel::cli::add_eval_command(app, eval);
+  geoskel::cli::TubesOptions tubes;
+  CLI::App* tubes_command = geoskel::cli::add_tubes_command(app, tubes);
+  geoskel::cli::StatsOptions stats;
+  CLI::App* stats_command = geoskel::cli::add_stats_command(app, stats);
+  geoskel::cli::ViewCommandOptions view;
+  CLI::App* view_command = geoskel::cli::add_view_command(app, view);
+  geoskel::cli::RenderCommandOptions render;
+  CLI::App* render_command = geoskel::cli::add_render_command(app, render);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -29,5 +41,9 @@ int main(int argc, char** argv) {
   }
   if (extract_command->parsed()) return geoskel::cli::run_extract_command(extract);
   if (eval_command->parsed()) return geoskel::cli::run_eval_command(eval);
+  if (tubes_command->parsed()) return geoskel::cli::run_tubes_command(tubes);
+  if (stats_command->parsed()) return geoskel::cli::run_stats_command(stats);
+  if (view_command->parsed()) return geoskel::cli::run_view_command(view);
+  if (render_command->parsed()) return geoskel::cli::run_render_command(render);
   return geoskel::cli::kExitUsage;
 }

@@ -34,4 +34,9 @@ std::vector<Branch> split_into_branches(const Skeleton& skeleton);
 /// Length of a branch's polyline, in cloud units.
 double branch_length(const Skeleton& skeleton, const Branch& branch);
 
+/// Strahler order of every branch of split_into_branches' output (parents before children):
+/// 1 for a branch without children, else the largest of its children's orders, plus 1 when two
+/// or more children have that largest order.
+std::vector<std::uint32_t> strahler_orders(const std::vector<Branch>& branches);
+
 }  // namespace geoskel

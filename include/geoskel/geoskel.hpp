@@ -22,5 +22,10 @@
 #include "geoskel/write.hpp"
 #include "geoskel/evaluate.hpp"
 #include "geoskel/branches.hpp"
+#include "geoskel/fit_score.hpp"
+#include "geoskel/stats.hpp"
+#include "geoskel/tubes.hpp"
+#include "geoskel/view.hpp"
+#include "geoskel/render.hpp"
 #include "geoskel/version.hpp"
 // clang-format on

@@ -16,6 +16,11 @@ struct NeighborhoodGraph {
   std::vector<std::uint32_t> offsets;  ///< size vertex_count() + 1
   std::vector<std::uint32_t> targets;  ///< size 2 * edge count
   std::vector<float> lengths;          ///< parallel to targets, cloud units
+  /// Per vertex, the length of its longest bridge between contours (see bridge_contours in
+  /// build_neighborhood_graph), 0 where it has none: the spacing of the contours there, which
+  /// its mean edge length (mostly along its own contour) underestimates. Empty when no vertex
+  /// has a bridge.
+  std::vector<float> contour_gap;
 
   std::size_t vertex_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t edge_count() const { return targets.size() / 2; }
@@ -32,14 +37,24 @@ struct NeighborhoodGraph {
 /// of either endpoint is left out: the link from a stray point to a dense surface (the stray
 /// point's neighbours are far, the surface point's are near), the short-cut that would carry a
 /// geodesic across the shape. 0 keeps the paper's graph.
+///
+/// With bridge_contours, a point whose min_neighbor_count nearest neighbours (or
+/// neighbor_count, when given) all lie within 20 degrees of one line also gets an edge to the
+/// nearest point across that line on each side, among its 48 nearest: on a planar scan (CT
+/// contours) or along LiDAR scan lines the nearest points are all on the point's own contour,
+/// and without these edges the graph links contours at a few places only, so that the
+/// geodesic distance runs around each contour instead of along the shape. Bridges are never
+/// cut by max_edge_ratio (they are long by construction).
 NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
                                            int min_neighbor_count, int max_neighbor_count,
-                                           double max_edge_ratio = 0.0);
+                                           double max_edge_ratio = 0.0,
+                                           bool bridge_contours = false);
 
 /// Mean length of the graph's edges (0 for a graph without edges).
 double mean_edge_length(const NeighborhoodGraph& graph);
 
-/// Mean length of each vertex's edges: the local sampling distance (0 for an isolated vertex).
+/// Mean length of each vertex's edges, or its contour gap where that is larger: the local
+/// sampling distance (0 for an isolated vertex).
 std::vector<float> vertex_spacing(const NeighborhoodGraph& graph);
 
 /// Connected components of a graph, labelled 0.. in order of their smallest vertex.

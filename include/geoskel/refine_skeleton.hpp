@@ -8,7 +8,9 @@
 namespace geoskel {
 
 /// Removes leaf branches (a chain from a tip up to the nearest branch node) shorter than
-/// `spur_length` times the radius of that branch node, repeatedly, until none is left. A branch
+/// `spur_length` times the radius of that branch node (or the median radius of the four nodes
+/// above it, where smaller: a branch node at a split is a merged ring, wider than the tube it
+/// sits on), repeatedly, until none is left. A branch
 /// node whose children are all short leaves keeps the longest, so a real fork of short tips
 /// is thinned, never erased. Returns, per old node, the index of the node that now stands for
 /// it (itself if kept, its nearest kept ancestor if pruned). Relative node order is kept.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "geoskel/fit_score.hpp"
 #include "geoskel/params.hpp"
 #include "geoskel/skeleton.hpp"
 
@@ -15,6 +16,9 @@ struct PointLabels {
   std::vector<std::int32_t> level;       ///< index of the last level d_i <= distance, -1 below d_0
   std::vector<std::int32_t> node;        ///< skeleton node the point belongs to
   std::vector<std::uint32_t> component;  ///< connected component of the neighborhood graph
+  /// Signed distance to the skeleton's tube surface in local radii (see fit_score.hpp);
+  /// empty when the fit was not computed (Params::compute_fit false).
+  std::vector<double> fit_distance;
 };
 
 /// Wall time of one stage of the pipeline.
@@ -46,6 +50,10 @@ struct Result {
   std::uint32_t outlier_count = 0;
   std::uint32_t dropped_component_points = 0;
   std::uint32_t dropped_component_count = 0;
+  /// How well the skeleton's tubes fit every input point (outliers and left-out points
+  /// included); meaningful only when has_fit (Params::compute_fit).
+  FitScore fit;
+  bool has_fit = false;
   std::vector<StageTiming> timings;
 };
 

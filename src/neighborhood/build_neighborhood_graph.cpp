@@ -8,6 +8,7 @@
 #include "detail/union_find.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/neighborhood_graph.hpp"
+#include "neighborhood/bridge_edges.hpp"
 #include "neighborhood/nearest_neighbor_lists.hpp"
 
 namespace geoskel {
@@ -20,9 +21,13 @@ constexpr int kFirstQueryMargin = 2;
 /// Component counts of the graphs of order first..last, from one set of lists: adding the
 /// neighbours of rank r to a union-find turns the order r-1 graph into the order r graph.
 std::vector<std::size_t> component_counts_by_order(const detail::NearestNeighborLists& lists,
+                                                   const std::vector<detail::Edge>& bridges,
                                                    std::size_t point_count, int last) {
   detail::UnionFind sets(point_count);
   std::size_t components = point_count;
+  for (const auto& [i, j] : bridges) {
+    if (sets.unite(i, j)) --components;
+  }
   std::vector<std::size_t> counts(static_cast<std::size_t>(last) + 1, point_count);
   for (int rank = 0; rank < last; ++rank) {
     for (std::size_t i = 0; i < point_count; ++i) {
@@ -74,11 +79,23 @@ std::vector<char> edges_to_cut(const PointCloud& cloud, const detail::NearestNei
   return cut;
 }
 
+void add_contour_gaps(NeighborhoodGraph& graph, const PointCloud& cloud,
+                      const std::vector<detail::Edge>& bridges) {
+  if (bridges.empty()) return;
+  graph.contour_gap.assign(cloud.size(), 0.0F);
+  for (const auto& [i, j] : bridges) {
+    const auto length = static_cast<float>(distance(cloud.points[i], cloud.points[j]));
+    graph.contour_gap[i] = std::max(graph.contour_gap[i], length);
+    graph.contour_gap[j] = std::max(graph.contour_gap[j], length);
+  }
+}
+
 /// Symmetric CSR of the order-n graph: row i holds the n nearest of i and every j that has i
 /// among its n nearest, sorted by index, without repeats; minus the edges too long for the
 /// scale at one end (max_edge_ratio > 0).
 NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
-                                  const detail::NearestNeighborLists& lists, int n,
+                                  const detail::NearestNeighborLists& lists,
+                                  const std::vector<detail::Edge>& bridges, int n,
                                   double max_edge_ratio) {
   const std::size_t count = cloud.size();
   const auto order = static_cast<std::size_t>(n);
@@ -92,6 +109,10 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
       ++degree[i];
       ++degree[j];
     }
+  }
+  for (const auto& [i, j] : bridges) {
+    ++degree[i];
+    ++degree[j];
   }
   std::vector<std::uint64_t> start(count + 1, 0);
   for (std::size_t i = 0; i < count; ++i) start[i + 1] = start[i] + degree[i];
@@ -107,6 +128,10 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
       raw[fill[i]++] = j;
       raw[fill[j]++] = static_cast<std::uint32_t>(i);
     }
+  }
+  for (const auto& [i, j] : bridges) {
+    raw[fill[i]++] = j;
+    raw[fill[j]++] = i;
   }
   // Sort and deduplicate each row in place, then compact.
   std::vector<std::uint32_t> unique_degree(count);
@@ -136,6 +161,7 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
           static_cast<float>(distance(cloud.points[i], cloud.points[j]));
     }
   }
+  add_contour_gaps(graph, cloud, bridges);
   return graph;
 }
 
@@ -180,38 +206,45 @@ std::size_t first_query_size(std::size_t count, int neighbor_count, int min_neig
 
 NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, NearestNeighborLists lists,
                                                 int neighbor_count, int min_neighbor_count,
-                                                int max_neighbor_count, double max_edge_ratio) {
+                                                int max_neighbor_count, double max_edge_ratio,
+                                                bool bridge_contours) {
   const std::size_t count = cloud.size();
   const OrderRange range =
       order_range(count, neighbor_count, min_neighbor_count, max_neighbor_count);
   if (lists.row_length < static_cast<std::size_t>(range.first_query)) {
     lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.first_query));
   }
-  if (neighbor_count > 0) return symmetric_graph(cloud, lists, neighbor_count, max_edge_ratio);
-  auto counts = component_counts_by_order(lists, count, range.first_query);
+  // Bridges are found at the smallest order tried: a contour point is one whose nearest few
+  // neighbours lie along a line, and they do at every order until n reaches the next contour.
+  const std::vector<Edge> bridges =
+      bridge_contours ? find_bridge_edges(cloud, lists, static_cast<std::size_t>(range.first))
+                      : std::vector<Edge>{};
+  if (neighbor_count > 0)
+    return symmetric_graph(cloud, lists, bridges, neighbor_count, max_edge_ratio);
+  auto counts = component_counts_by_order(lists, bridges, count, range.first_query);
   int n = smallest_order_reaching(counts, range.first, 1);
   if (counts[static_cast<std::size_t>(n)] > 1 && range.first_query < range.cap) {
     if (lists.row_length < static_cast<std::size_t>(range.cap)) {
       lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.cap));
     }
-    counts = component_counts_by_order(lists, count, range.cap);
+    counts = component_counts_by_order(lists, bridges, count, range.cap);
     n = smallest_order_reaching(counts, range.first, counts.back());
   } else if (counts[static_cast<std::size_t>(n)] > 1) {
     n = smallest_order_reaching(counts, range.first, counts.back());
   }
-  return symmetric_graph(cloud, lists, n, max_edge_ratio);
+  return symmetric_graph(cloud, lists, bridges, n, max_edge_ratio);
 }
 
 }  // namespace detail
 
 NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
                                            int min_neighbor_count, int max_neighbor_count,
-                                           double max_edge_ratio) {
+                                           double max_edge_ratio, bool bridge_contours) {
   const std::size_t first = detail::first_query_size(cloud.size(), neighbor_count,
                                                      min_neighbor_count, max_neighbor_count);
   return detail::build_neighborhood_graph_from(cloud, detail::find_nearest_neighbors(cloud, first),
                                                neighbor_count, min_neighbor_count,
-                                               max_neighbor_count, max_edge_ratio);
+                                               max_neighbor_count, max_edge_ratio, bridge_contours);
 }
 
 std::vector<float> vertex_spacing(const NeighborhoodGraph& graph) {
@@ -221,6 +254,7 @@ std::vector<float> vertex_spacing(const NeighborhoodGraph& graph) {
     for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) sum += graph.lengths[e];
     const std::uint32_t degree = graph.offsets[v + 1] - graph.offsets[v];
     out[v] = degree > 0 ? static_cast<float>(sum / degree) : 0.0F;
+    if (!graph.contour_gap.empty()) out[v] = std::max(out[v], graph.contour_gap[v]);
   }
   return out;
 }

@@ -27,6 +27,7 @@ std::size_t first_query_size(std::size_t count, int neighbor_count, int min_neig
 /// the choice of n needs them).
 NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, NearestNeighborLists lists,
                                                 int neighbor_count, int min_neighbor_count,
-                                                int max_neighbor_count, double max_edge_ratio);
+                                                int max_neighbor_count, double max_edge_ratio,
+                                                bool bridge_contours);
 
 }  // namespace geoskel::detail

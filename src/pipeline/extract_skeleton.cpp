@@ -17,8 +17,8 @@
 #include "geoskel/neighborhood_graph.hpp"
 #include "geoskel/outliers.hpp"
 #include "geoskel/refine_skeleton.hpp"
-#include "geoskel/smooth_skeleton.hpp"
 #include "geoskel/sections.hpp"
+#include "geoskel/smooth_skeleton.hpp"
 #include "geoskel/source.hpp"
 #include "neighborhood/nearest_neighbor_lists.hpp"
 #include "outliers/find_outliers_in_lists.hpp"
@@ -161,7 +161,7 @@ CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& re
   if (result.outlier_count == 0) {
     out.graph = detail::build_neighborhood_graph_from(
         out.cloud, std::move(lists), params.neighbor_count, params.min_neighbor_count,
-        params.max_neighbor_count, params.max_edge_ratio);
+        params.max_neighbor_count, params.max_edge_ratio, params.bridge_contours);
     return out;
   }
   if (kept.size() < 2) {
@@ -170,7 +170,8 @@ CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& re
   out.order = std::move(kept);
   out.cloud = reordered(input, out.order);
   out.graph = build_neighborhood_graph(out.cloud, params.neighbor_count, params.min_neighbor_count,
-                                       params.max_neighbor_count, params.max_edge_ratio);
+                                       params.max_neighbor_count, params.max_edge_ratio,
+                                       params.bridge_contours);
   return out;
 }
 
@@ -248,9 +249,9 @@ GraphComponents leave_out_stray_components(const PointCloud& input, const Params
        drop_stray_components(clean.graph, components, min_points, clean.order, result);
        ++round) {
     clean.cloud = reordered(input, clean.order);
-    clean.graph =
-        build_neighborhood_graph(clean.cloud, params.neighbor_count, params.min_neighbor_count,
-                                 params.max_neighbor_count, params.max_edge_ratio);
+    clean.graph = build_neighborhood_graph(clean.cloud, params.neighbor_count,
+                                           params.min_neighbor_count, params.max_neighbor_count,
+                                           params.max_edge_ratio, params.bridge_contours);
     components = find_connected_components(clean.graph);
   }
   return components;
@@ -337,6 +338,17 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
       detail::label_points(field, components, levels, sections, section_node, component_node),
       order, input.size());
   clock.done("labels");
+
+  // The tubes' fit to every input point: the quality figure that needs no ground truth. A
+  // skeleton without a single positive radius has no tubes to fit.
+  const bool has_tubes = std::any_of(skeleton.nodes.begin(), skeleton.nodes.end(),
+                                     [](const SkeletonNode& node) { return node.radius > 0.0; });
+  if (params.compute_fit && has_tubes) {
+    result.labels.fit_distance = fit_distances(input, skeleton);
+    result.fit = summarize_fit(result.labels.fit_distance);
+    result.has_fit = true;
+    clock.done("fit");
+  }
 
   result.components.resize(components.count());
   int largest_levels = 0;

@@ -117,6 +117,7 @@ void apply_paper_method(Params& params) {
   params.outliers.local_ratio = 0.0;
   params.min_component_points = 1;
   params.max_edge_ratio = 0.0;
+  params.bridge_contours = false;
   params.fit_circles = false;
 }
 

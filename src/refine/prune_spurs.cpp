@@ -35,6 +35,25 @@ bool leaf_chain_from(std::size_t tip, const Skeleton& skeleton,
   }
 }
 
+/// The radius a spur is measured against: the branch node's, or the median of the next few
+/// nodes above it where that is smaller. A branch node found where a level set splits stands
+/// for a merged ring around the junction, up to twice the tube's radius; against that, a real
+/// branch leaving one level late looked like a spur (the Y's other arm, from one arm's tip).
+double reference_radius(const Skeleton& skeleton, std::size_t branch) {
+  constexpr int kParentNodes = 4;
+  std::vector<double> radii;
+  std::int32_t at = skeleton.nodes[branch].parent;
+  for (int i = 0; i < kParentNodes && at >= 0; ++i) {
+    radii.push_back(skeleton.nodes[static_cast<std::size_t>(at)].radius);
+    at = skeleton.nodes[static_cast<std::size_t>(at)].parent;
+  }
+  const double own = skeleton.nodes[branch].radius;
+  if (radii.empty()) return own;
+  const auto middle = radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2);
+  std::nth_element(radii.begin(), middle, radii.end());
+  return std::min(own, *middle);
+}
+
 /// Marks the spurs of one round; returns whether any was found.
 bool mark_spurs(const Skeleton& skeleton, double spur_length, std::vector<bool>& keep) {
   const std::vector<std::uint32_t> children = child_counts(skeleton);
@@ -43,7 +62,7 @@ bool mark_spurs(const Skeleton& skeleton, double spur_length, std::vector<bool>&
   for (std::size_t tip = 0; tip < skeleton.size(); ++tip) {
     std::size_t branch = 0;
     if (children[tip] != 0 || !leaf_chain_from(tip, skeleton, children, chain, branch)) continue;
-    if (chain.length < spur_length * skeleton.nodes[branch].radius) {
+    if (chain.length < spur_length * reference_radius(skeleton, branch)) {
       short_leaves[branch].push_back(chain);
     }
   }

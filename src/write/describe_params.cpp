@@ -28,6 +28,7 @@ std::string describe_params(const Params& params) {
   out += params.fit_circles ? " fit_circles=true" : " fit_circles=false";
   field("smooth_spacing", params.smooth_spacing);
   field("max_edge_ratio", params.max_edge_ratio);
+  out += params.bridge_contours ? " bridge_contours=true" : " bridge_contours=false";
   field("outlier_ratio", params.outliers.local_ratio);
   field("outlier_global_ratio", params.outliers.global_ratio);
   field("min_component_points", params.min_component_points);

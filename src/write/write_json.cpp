@@ -2,6 +2,9 @@
 // "params":{...}}, ids from 1 as in SWC, one node or edge per line so that diffs stay readable.
 // "params" records every parameter as used plus the per-component report; it is {} for a bare
 // skeleton.
+#include <cmath>
+
+#include "geoskel/stats.hpp"
 #include "write/format_number.hpp"
 #include "write/skeleton_formats.hpp"
 
@@ -56,10 +59,11 @@ void append_params(std::string& out, const Result& report) {
   out +=
       params.place_branch_nodes ? ",\"place_branch_nodes\":true" : ",\"place_branch_nodes\":false";
   out += params.fit_circles ? ",\"fit_circles\":true" : ",\"fit_circles\":false";
+  append_member(out, "smooth_spacing", params.smooth_spacing);
   append_member(out, "max_edge_ratio", params.max_edge_ratio);
+  out += params.bridge_contours ? ",\"bridge_contours\":true" : ",\"bridge_contours\":false";
   append_member(out, "outlier_ratio", params.outliers.local_ratio);
   append_member(out, "outlier_global_ratio", params.outliers.global_ratio);
-  append_member(out, "smooth_spacing", params.smooth_spacing);
   append_member(out, "min_component_points", params.min_component_points);
   append_member(out, "outliers_left_out", report.outlier_count);
   append_member(out, "component_points_left_out", report.dropped_component_points);
@@ -78,6 +82,26 @@ void append_params(std::string& out, const Result& report) {
   }
   out += "],";
   append_member(out, "mean_edge_length", report.mean_edge_length, true);
+  out += '}';
+}
+
+/// The tubes' fit to the cloud (fit_score.hpp), in local radii; null where not finite.
+void append_fit(std::string& out, const FitScore& fit) {
+  const auto real = [&out](const char* key, double value) {
+    out += ",\"";
+    out += key;
+    out += "\":";
+    if (std::isfinite(value))
+      append_number(out, value);
+    else
+      out += "null";
+  };
+  out += "{\"unit\":\"r\"";
+  real("median", fit.median_r);
+  real("p95", fit.p95_r);
+  real("far_share", fit.far_share);
+  real("far_threshold", fit.far_threshold_r);
+  append_member(out, "points", fit.point_count);
   out += '}';
 }
 
@@ -114,6 +138,16 @@ std::string format_json(const Skeleton& skeleton, const Result* report) {
     append_params(out, *report);
   else
     out += "{}";
+  // What the skeleton measures ("stats") and how well its tubes fit the cloud ("fit"), for
+  // skeletons that come with their extraction report.
+  if (report != nullptr && report->has_fit) {
+    out += ",\n\"fit\":";
+    append_fit(out, report->fit);
+  }
+  if (report != nullptr) {
+    out += ",\n\"stats\":";
+    out += stats_json(compute_stats(skeleton));
+  }
   out += "}\n";
   return out;
 }

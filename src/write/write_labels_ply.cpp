@@ -2,6 +2,7 @@
 // viewers that colour a cloud by a property (the paper's Figures 4 and 6).
 #include <bit>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "geoskel/error.hpp"
@@ -11,8 +12,9 @@
 namespace geoskel {
 namespace {
 
-// Record layout: x y z distance as float64, level node component as int32.
-constexpr std::size_t kRecordSize = 4 * 8 + 3 * 4;
+// Record layout: x y z distance as float64, level node component as int32, fit_distance as
+// float32 (NaN when the fit was not computed).
+constexpr std::size_t kRecordSize = 4 * 8 + 3 * 4 + 4;
 
 template <typename Bits>
 Bits to_little_endian(Bits bits) {
@@ -30,6 +32,14 @@ Bits to_little_endian(Bits bits) {
 
 char* put(char* out, double value) {
   std::uint64_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  bits = to_little_endian(bits);
+  std::memcpy(out, &bits, sizeof bits);
+  return out + sizeof bits;
+}
+
+char* put(char* out, float value) {
+  std::uint32_t bits;
   std::memcpy(&bits, &value, sizeof bits);
   bits = to_little_endian(bits);
   std::memcpy(out, &bits, sizeof bits);
@@ -56,6 +66,7 @@ void check_sizes(const PointCloud& cloud, const PointLabels& labels, const std::
   check(labels.level.size(), "level");
   check(labels.node.size(), "node");
   check(labels.component.size(), "component");
+  if (!labels.fit_distance.empty()) check(labels.fit_distance.size(), "fit_distance");
 }
 
 }  // namespace
@@ -66,7 +77,8 @@ void write_labels_ply(const PointCloud& cloud, const PointLabels& labels, const 
   out += kVersion;
   out += " point labels\nelement vertex " + std::to_string(cloud.size()) +
          "\nproperty double x\nproperty double y\nproperty double z\nproperty double distance\n"
-         "property int level\nproperty int node\nproperty int component\nend_header\n";
+         "property int level\nproperty int node\nproperty int component\n"
+         "property float fit_distance\nend_header\n";
   const std::size_t header_size = out.size();
   out.resize(header_size + cloud.size() * kRecordSize);
   char* cursor = out.data() + header_size;
@@ -79,6 +91,8 @@ void write_labels_ply(const PointCloud& cloud, const PointLabels& labels, const 
     cursor = put(cursor, labels.level[i]);
     cursor = put(cursor, labels.node[i]);
     cursor = put(cursor, static_cast<std::int32_t>(labels.component[i]));
+    cursor = put(cursor, labels.fit_distance.empty() ? std::numeric_limits<float>::quiet_NaN()
+                                                     : static_cast<float>(labels.fit_distance[i]));
   }
   write_file_atomically(path, out);
 }

@@ -1,5 +1,6 @@
-// Writes a skeleton file, choosing the format from the extension; both overloads share the
-// formatters, the Result one adding the parameters the skeleton was extracted with.
+// Writes a skeleton file, choosing the format from the extension (or a format name, for
+// standard output); both overloads share the formatters, the Result one adding the parameters
+// the skeleton was extracted with.
 #include <cmath>
 #include <string>
 
@@ -10,6 +11,70 @@
 
 namespace geoskel {
 namespace {
+
+using Formatter = std::string (*)(const Skeleton&, const Result*);
+
+struct SkeletonFormat {
+  const char* name;  ///< also the extension, without its dot
+  Formatter format;
+};
+
+// The one table of skeleton formats: extensions, --format-out names and messages.
+constexpr SkeletonFormat kSkeletonFormats[] = {
+    {"swc", detail::format_swc},          {"json", detail::format_json},
+    {"ply", detail::format_skeleton_ply}, {"obj", detail::format_obj},
+    {"vtk", detail::format_vtk_legacy},   {"vtp", detail::format_vtp},
+    {"csv", detail::format_cylinder_csv},
+};
+
+std::string lower(std::string text) {
+  for (char& c : text)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return text;
+}
+
+Formatter find_formatter(const std::string& name) {
+  const std::string wanted = lower(name);
+  for (const SkeletonFormat& entry : kSkeletonFormats)
+    if (wanted == entry.name) return entry.format;
+  return nullptr;
+}
+
+std::string expected_extensions() {
+  std::string list;
+  for (const SkeletonFormat& entry : kSkeletonFormats) {
+    if (!list.empty()) list += ", ";
+    list += '.';
+    list += entry.name;
+  }
+  return list;
+}
+
+std::string format_by_name(const Skeleton& skeleton, const Result* report,
+                           const std::string& name) {
+  const Formatter format = find_formatter(name);
+  if (format == nullptr)
+    throw Error(ErrorKind::kBadParams, "unknown skeleton format '" + name + "' (expected " +
+                                           skeleton_format_names() + ")");
+  detail::check_skeleton(skeleton, "");
+  return format(skeleton, report);
+}
+
+void write_skeleton_file(const Skeleton& skeleton, const Result* report, const std::string& path) {
+  const std::string extension = detail::lower_extension(path);
+  const Formatter format = extension.empty() ? nullptr : find_formatter(extension.substr(1));
+  if (format == nullptr)
+    throw Error(
+        ErrorKind::kBadParams,
+        "unknown skeleton extension '" + extension + "' (expected " + expected_extensions() + ")",
+        path);
+  detail::check_skeleton(skeleton, path);
+  write_file_atomically(path, format(skeleton, report));
+}
+
+}  // namespace
+
+namespace detail {
 
 // A skeleton that breaks its invariant would be written as a file no reader accepts (a
 // dangling parent id) or as invalid JSON ("nan"): refuse it before touching the disk.
@@ -28,23 +93,26 @@ void check_skeleton(const Skeleton& skeleton, const std::string& path) {
   }
 }
 
-void write_skeleton_file(const Skeleton& skeleton, const Result* report, const std::string& path) {
-  using Formatter = std::string (*)(const Skeleton&, const Result*);
-  const std::string extension = detail::lower_extension(path);
-  Formatter format = nullptr;
-  if (extension == ".swc") format = detail::format_swc;
-  if (extension == ".json") format = detail::format_json;
-  if (extension == ".ply") format = detail::format_skeleton_ply;
-  if (extension == ".obj") format = detail::format_obj;
-  if (format == nullptr)
-    throw Error(ErrorKind::kBadParams,
-                "unknown skeleton extension '" + extension + "' (expected .swc, .json, .ply, .obj)",
-                path);
-  check_skeleton(skeleton, path);
-  write_file_atomically(path, format(skeleton, report));
+}  // namespace detail
+
+std::string skeleton_format_names() {
+  std::string list;
+  for (const SkeletonFormat& entry : kSkeletonFormats) {
+    if (!list.empty()) list += ", ";
+    list += entry.name;
+  }
+  return list;
 }
 
-}  // namespace
+bool is_skeleton_format(const std::string& name) { return find_formatter(name) != nullptr; }
+
+std::string format_skeleton(const Result& result, const std::string& name) {
+  return format_by_name(result.skeleton, &result, name);
+}
+
+std::string format_skeleton(const Skeleton& skeleton, const std::string& name) {
+  return format_by_name(skeleton, nullptr, name);
+}
 
 void write_skeleton(const Result& result, const std::string& path) {
   write_skeleton_file(result.skeleton, &result, path);

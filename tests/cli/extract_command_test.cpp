@@ -78,6 +78,9 @@ TEST_F(ExtractCommand, EveryOutputFormatAndOptionRuns) {
       << stderr_;
   EXPECT_EQ(run("extract " + path("tube.xyz") + " -o " + path("c.swc") + " -q --source 17"), 0)
       << stderr_;
+  EXPECT_EQ(run("extract " + path("tube.xyz") + " -o " + path("d.json") + " -q --smooth 0.5"), 0)
+      << stderr_;
+  EXPECT_NE(slurp(path("d.json")).find("\"smooth_spacing\""), std::string::npos);
 }
 
 TEST_F(ExtractCommand, OutputBytesDoNotDependOnThreads) {
@@ -107,6 +110,7 @@ TEST_F(ExtractCommand, UsageErrorsExitWithTwo) {
   expect_clean_failure(path("tube.xyz") + " -o " + path("out.swc") + " --sections magic", "magic",
                        2);
   expect_clean_failure(path("tube.xyz") + " -o " + path("out.swc") + " --levels x", "levels", 2);
+  expect_clean_failure(path("tube.xyz") + " -o " + path("out.swc") + " --smooth -1", "smooth", 2);
   expect_clean_failure(path("tube.xyz") + " -o " + path("out.vrml"), "out.vrml", 2);
   expect_clean_failure(path("tube.xyz") + " -o " + path("tube.xyz"), "tube.xyz", 2);
 }

@@ -34,7 +34,8 @@ TEST(ReadPointCloud, UnknownExtension) {
   EXPECT_EQ(error->kind(), ErrorKind::kFormat);
   EXPECT_EQ(error->path(), "/somewhere/cloud.foo");
   EXPECT_EQ(error->message(),
-            "unknown point cloud extension '.foo' (expected .ply, .xyz, .txt, .csv, .pts)");
+            "unknown point cloud extension '.foo' (expected .ply, .xyz, .txt, .csv, .pts, .pcd, "
+            ".las, .laz, .obj, .off, .stl)");
 }
 
 TEST(ReadPointCloud, MissingFile) {

@@ -73,10 +73,9 @@ TEST(PruneSpurs, LongSpurStays) {
   EXPECT_EQ(count_branch_nodes(s), 1u);
 }
 
-TEST(PruneSpurs, ThresholdScalesWithTheBranchNodeRadius) {
-  // The same spur of length 2.5 goes when the branch node's radius is 1.5 (threshold 3).
-  Skeleton s = chain(10);
-  s.nodes[5].radius = 1.5;
+TEST(PruneSpurs, ThresholdScalesWithTheTubeRadius) {
+  // The same spur of length 2.5 goes when the tube's radius is 1.5 (threshold 3).
+  Skeleton s = chain(10, 1.5);
   s.nodes.push_back(node({5.0, 1.5, 0.0}, 5));
   s.nodes.push_back(node({5.0, 2.5, 0.0}, 10));
   const std::vector<std::int32_t> remap = prune_spurs(s, 2.0);
@@ -84,12 +83,22 @@ TEST(PruneSpurs, ThresholdScalesWithTheBranchNodeRadius) {
   EXPECT_EQ(remap[10], 5);
   EXPECT_EQ(remap[11], 5);
   // And stays with a threshold of 1 radius (1.5 < 2.5).
-  Skeleton t = chain(10);
-  t.nodes[5].radius = 1.5;
+  Skeleton t = chain(10, 1.5);
   t.nodes.push_back(node({5.0, 1.5, 0.0}, 5));
   t.nodes.push_back(node({5.0, 2.5, 0.0}, 10));
   prune_spurs(t, 1.0);
   EXPECT_EQ(t.size(), 12u);
+}
+
+TEST(PruneSpurs, AWideMergedBranchNodeDoesNotInflateTheThreshold) {
+  // A branch node found where a level set splits is a merged ring, here twice the tube's
+  // radius: the branch of length 2.5 leaving it is measured against the tube (threshold 2).
+  Skeleton s = chain(10);
+  s.nodes[5].radius = 2.0;
+  s.nodes.push_back(node({5.0, 1.5, 0.0}, 5));
+  s.nodes.push_back(node({5.0, 2.5, 0.0}, 10));
+  prune_spurs(s, 2.0);
+  EXPECT_EQ(s.size(), 12u);
 }
 
 TEST(PruneSpurs, ForkOfShortTipsKeepsTheLongest) {

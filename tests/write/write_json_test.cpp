@@ -40,5 +40,27 @@ TEST(WriteJson, ParamsHoldEveryParameterAndTheReport) {
   EXPECT_EQ(read_skeleton(dir.file("s.json")).size(), 3u);
 }
 
+TEST(WriteJson, ResultCarriesFitAndStats) {
+  const test::TempDir dir;
+  Result result = test::sample_result();
+  write_skeleton(result, dir.file("nofit.json"));
+  const std::string without_fit = test::read_bytes(dir.file("nofit.json"));
+  EXPECT_EQ(without_fit.find("\"fit\""), std::string::npos);
+  EXPECT_NE(without_fit.find(",\n\"stats\":{\"total_length\":"), std::string::npos) << without_fit;
+  result.has_fit = true;
+  result.fit.median_r = 0.125;
+  result.fit.p95_r = 0.5;
+  result.fit.far_share = 0.25;
+  result.fit.point_count = 1000;
+  write_skeleton(result, dir.file("s.json"));
+  const std::string text = test::read_bytes(dir.file("s.json"));
+  EXPECT_NE(text.find(",\n\"fit\":{\"unit\":\"r\",\"median\":0.125,\"p95\":0.5,"
+                      "\"far_share\":0.25,\"far_threshold\":0.5,\"points\":1000}"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\"branch_count\":1"), std::string::npos) << text;
+  EXPECT_EQ(read_skeleton(dir.file("s.json")).size(), 3u);
+}
+
 }  // namespace
 }  // namespace geoskel

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 
 #include "geoskel/read.hpp"
 #include "geoskel/write.hpp"
@@ -47,9 +48,10 @@ TEST(WriteLabelsPly, HeaderAndRecordLayout) {
   EXPECT_EQ(header.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   EXPECT_NE(header.find("element vertex 3\nproperty double x\nproperty double y\n"
                         "property double z\nproperty double distance\nproperty int level\n"
-                        "property int node\nproperty int component\nend_header\n"),
+                        "property int node\nproperty int component\n"
+                        "property float fit_distance\nend_header\n"),
             std::string::npos);
-  ASSERT_EQ(bytes.size() - data, 3 * 44u);
+  ASSERT_EQ(bytes.size() - data, 3 * 48u);
   std::string expected;
   for (std::size_t i = 0; i < 3; ++i) {
     test::append_binary(expected, s.cloud.points[i].x);
@@ -59,8 +61,24 @@ TEST(WriteLabelsPly, HeaderAndRecordLayout) {
     test::append_binary(expected, s.labels.level[i]);
     test::append_binary(expected, s.labels.node[i]);
     test::append_binary(expected, static_cast<std::int32_t>(s.labels.component[i]));
+    test::append_binary(expected, std::numeric_limits<float>::quiet_NaN());  // no fit computed
   }
   EXPECT_EQ(bytes.substr(data), expected);
+}
+
+TEST(WriteLabelsPly, FitDistanceIsTheLastFloat) {
+  const test::TempDir dir;
+  Labelled s = sample();
+  s.labels.fit_distance = {0.25, -1.0, 1e9};
+  write_labels_ply(s.cloud, s.labels, dir.file("labels.ply"));
+  const std::string bytes = test::read_bytes(dir.file("labels.ply"));
+  for (std::size_t i = 0; i < 3; ++i) {
+    std::string expected;
+    test::append_binary(expected, static_cast<float>(s.labels.fit_distance[i]));
+    EXPECT_EQ(bytes.substr(bytes.size() - (3 - i) * 48 + 44, 4), expected) << i;
+  }
+  s.labels.fit_distance.pop_back();
+  EXPECT_TRUE(catch_error([&] { write_labels_ply(s.cloud, s.labels, dir.file("bad.ply")); }));
 }
 
 TEST(WriteLabelsPly, RefusesMismatchedSizes) {

@@ -80,7 +80,8 @@ TEST(WriteSkeleton, UnknownExtension) {
   const auto error = catch_error([&] { write_skeleton(test::chain_skeleton(), dir.file("s.x")); });
   ASSERT_TRUE(error);
   EXPECT_EQ(error->kind(), ErrorKind::kBadParams);
-  EXPECT_EQ(error->message(), "unknown skeleton extension '.x' (expected .swc, .json, .ply, .obj)");
+  EXPECT_EQ(error->message(),
+            "unknown skeleton extension '.x' (expected .swc, .json, .ply, .obj, .vtk, .vtp, .csv)");
   EXPECT_TRUE(dir.entries().empty());
 }
 

@@ -1,0 +1,72 @@
+# cmake -P script: installs the geoskel build BUILD_DIR into a fresh prefix under WORK_DIR and
+# uses it as a consumer would, by MODE:
+#   cmake       find_package(geoskel): configure, build and run tests/package/consumer
+#   pkg-config  compile consumer/main.cpp with `pkg-config --cflags --libs geoskel` and run it
+# Also checks that the installed package does not expose the private dependencies.
+
+foreach(var BUILD_DIR WORK_DIR MODE SOURCE_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "${var} is not set")
+  endif()
+endforeach()
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    string(REPLACE ";" " " command "${ARGN}")
+    message(FATAL_ERROR "failed (${status}): ${command}\n${out}\n${err}")
+  endif()
+  message("${out}")
+endfunction()
+
+set(prefix ${WORK_DIR}/prefix)
+file(REMOVE_RECURSE ${WORK_DIR})
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+
+# The public headers include only the standard library and each other.
+file(GLOB headers ${prefix}/include/geoskel/*.hpp)
+foreach(header IN LISTS headers)
+  file(STRINGS ${header} private_includes REGEX "#include [<\"](nanoflann|Eigen|omp\\.h|CLI)")
+  if(private_includes)
+    message(FATAL_ERROR "${header} includes a private dependency: ${private_includes}")
+  endif()
+endforeach()
+if(NOT EXISTS ${prefix}/include/geoskel/geoskel.hpp OR NOT EXISTS ${prefix}/include/geoskel/version.hpp)
+  message(FATAL_ERROR "geoskel.hpp or the generated version.hpp is not installed")
+endif()
+file(GLOB_RECURSE targets_files ${prefix}/*/geoskelTargets*.cmake)
+foreach(file IN LISTS targets_files)
+  file(STRINGS ${file} leaks REGEX "nanoflann|Eigen|eigen3")
+  if(leaks)
+    message(FATAL_ERROR "${file} names a private dependency: ${leaks}")
+  endif()
+endforeach()
+
+if(MODE STREQUAL "cmake")
+  run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/consumer -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
+      -DCMAKE_BUILD_TYPE=Release)
+  run(${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
+  run(${WORK_DIR}/build/consumer_static)
+  run(${WORK_DIR}/build/consumer_shared)
+elseif(MODE STREQUAL "pkg-config")
+  find_program(PKG_CONFIG NAMES pkg-config pkgconf REQUIRED)
+  file(GLOB_RECURSE pc_file ${prefix}/*/geoskel.pc)
+  get_filename_component(pc_dir "${pc_file}" DIRECTORY)
+  set(ENV{PKG_CONFIG_PATH} ${pc_dir})
+  execute_process(COMMAND ${PKG_CONFIG} --cflags --libs geoskel RESULT_VARIABLE status
+                  OUTPUT_VARIABLE flags OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "pkg-config does not find geoskel in ${pc_dir}")
+  endif()
+  separate_arguments(flags UNIX_COMMAND "${flags}")
+  if(NOT DEFINED CXX)
+    set(CXX c++)
+  endif()
+  run(${CXX} -std=c++20 ${SOURCE_DIR}/consumer/main.cpp ${flags} -o ${WORK_DIR}/consumer)
+  get_filename_component(libdir "${pc_dir}" DIRECTORY)
+  set(ENV{LD_LIBRARY_PATH} ${libdir})
+  run(${WORK_DIR}/consumer)
+else()
+  message(FATAL_ERROR "MODE must be cmake or pkg-config")
+endif()
+file(REMOVE_RECURSE ${WORK_DIR})
