@@ -11,6 +11,7 @@ endif()
 option(GEOSKEL_BUILD_TESTS "Build the GoogleTest suite" ${GEOSKEL_TOP_LEVEL})
 option(GEOSKEL_BUILD_BENCH "Build the benchmarks under bench/" ${GEOSKEL_TOP_LEVEL})
 option(GEOSKEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GEOSKEL_BUILD_FUZZERS "Build the libFuzzer targets under fuzz/ (clang)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -25,6 +26,7 @@ find_package(nanoflann REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(liblzf CONFIG REQUIRED)  # PCD's binary_compressed data
 
 # Warnings are set per target so that a consumer of the library never inherits them.
 add_library(geoskel_warnings INTERFACE)
@@ -40,7 +42,7 @@ configure_file(include/geoskel/version.hpp.in ${PROJECT_BINARY_DIR}/include/geos
 
 # One folder a pipeline stage; see docs/ and include/geoskel/ for the order.
 # After the pipeline: the tree cut into branches, measurements, tubes and pictures of the result.
-set(GEOSKEL_STAGES read outliers neighborhood geodesic source levels sections link refine smooth write pipeline
+set(GEOSKEL_STAGES read downsample outliers neighborhood geodesic source levels sections link refine smooth write pipeline
                    evaluate branches measure tubes view render)
 set(GEOSKEL_SOURCES)
 foreach(stage IN LISTS GEOSKEL_STAGES)
@@ -57,7 +59,7 @@ target_include_directories(geoskel
 # Header-only and build-only dependencies stay out of the installed package (BUILD_INTERFACE).
 target_link_libraries(geoskel PRIVATE $<BUILD_INTERFACE:nanoflann::nanoflann>
                                       $<BUILD_INTERFACE:Eigen3::Eigen> OpenMP::OpenMP_CXX
-                                      $<BUILD_INTERFACE:geoskel_warnings>)
+                                      liblzf::liblzf $<BUILD_INTERFACE:geoskel_warnings>)
 
 file(GLOB GEOSKEL_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
 add_executable(geoskel_cli ${GEOSKEL_CLI_SOURCES})
@@ -77,4 +79,8 @@ add_subdirectory(python)  # the Python module, when GEOSKEL_BUILD_PYTHON
 
 if(GEOSKEL_BUILD_BENCH AND GEOSKEL_BUILD_TESTS)
   add_subdirectory(bench)  # uses the synthetic-shape generator of tests/support
+endif()
+
+if(GEOSKEL_BUILD_FUZZERS OR GEOSKEL_BUILD_TESTS)
+  add_subdirectory(fuzz)  # libFuzzer targets, or (tests only) their seed corpora replayed
 endif()

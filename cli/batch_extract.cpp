@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -64,15 +65,38 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
   return files;
 }
 
+/// The inputs as canonical paths, to tell an output that would overwrite one of them.
+std::set<std::string> canonical_inputs(const std::vector<std::string>& files) {
+  std::set<std::string> canonical;
+  for (const std::string& file : files) {
+    std::error_code ec;
+    const fs::path path = fs::weakly_canonical(file, ec);
+    if (!ec) canonical.insert(path.string());
+  }
+  return canonical;
+}
+
+bool is_an_input(const std::string& output, const std::set<std::string>& inputs) {
+  std::error_code ec;
+  const fs::path path = fs::weakly_canonical(output, ec);
+  return !ec && inputs.count(path.string()) > 0;
+}
+
 /// The items, with outputs DIR/<stem>.<format>; a later input whose output an earlier one
-/// already takes fails instead of overwriting it.
+/// already takes fails instead of overwriting it, and so does one whose output is an input.
 std::vector<BatchItem> plan_items(const std::vector<std::string>& files, const std::string& out_dir,
                                   const std::string& format) {
   std::vector<BatchItem> items(files.size());
   std::map<std::string, std::string> first_input_of;
+  const std::set<std::string> inputs = canonical_inputs(files);
   for (std::size_t i = 0; i < files.size(); ++i) {
     items[i].input = files[i];
     items[i].output = (fs::path(out_dir) / fs::path(files[i]).stem()).string() + "." + format;
+    if (is_an_input(items[i].output, inputs)) {
+      items[i].error = items[i].output + ": refusing to overwrite an input file";
+      items[i].done = true;
+      continue;
+    }
     const auto [it, inserted] = first_input_of.emplace(items[i].output, files[i]);
     if (!inserted) {
       items[i].error = files[i] + ": its output " + items[i].output + " is also that of " +
@@ -133,6 +157,7 @@ void run_item(const ExtractOptions& shared, int threads, BatchItem& item) {
   options.output = item.output;
   options.output_format.clear();
   options.quiet = true;
+  options.progress = false;  // standard output is the report; stderr is shared by the workers
   options.params.threads = threads;
   std::ostringstream messages;
   try {

@@ -2,18 +2,29 @@
 
 #include "extract_command.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 #include "batch_extract.hpp"
+#include "cli_messages.hpp"
 #include "exit_codes.hpp"
+#include "geoskel/downsample.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/extract_skeleton.hpp"
+#include "geoskel/header_point_count.hpp"
+#include "geoskel/interrupt_cleanup.hpp"
 #include "geoskel/read.hpp"
 #include "geoskel/write.hpp"
+#include "memory_limits.hpp"
+#include "progress_line.hpp"
 #include "tubes_command.hpp"
 #include "view_command.hpp"
 
@@ -54,14 +65,99 @@ void remove_written(const std::string& path) {
   if (!path.empty() && !is_standard_stream(path)) std::remove(path.c_str());
 }
 
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  return std::filesystem::equivalent(a, b, ec) && !ec;
+/// The first output path named twice among the run's outputs (as the same file, whether it
+/// exists yet or not), empty when they are all different: the second write would replace the
+/// first without a word.
+std::string output_named_twice(const std::vector<const std::string*>& outputs) {
+  std::vector<std::filesystem::path> seen;
+  for (const std::string* out : outputs) {
+    if (out->empty() || is_standard_stream(*out)) continue;
+    std::error_code ec;
+    std::filesystem::path normal = std::filesystem::weakly_canonical(*out, ec);
+    if (ec) normal = std::filesystem::absolute(*out).lexically_normal();
+    if (std::find(seen.begin(), seen.end(), normal) != seen.end()) return *out;
+    seen.push_back(std::move(normal));
+  }
+  return {};
 }
 
-/// The library's message with the input path in front when the error does not name a file.
-std::string describe(const Error& error, const std::string& input) {
-  return error.path().empty() ? input + ": " + error.what() : std::string(error.what());
+/// The outputs written so far, removed by the signal handler (signal_cleanup.hpp) if the run
+/// is interrupted before it finishes; forgotten, and kept, once it has.
+class OutputsInProgress {
+ public:
+  OutputsInProgress() = default;
+  OutputsInProgress(const OutputsInProgress&) = delete;
+  OutputsInProgress& operator=(const OutputsInProgress&) = delete;
+  ~OutputsInProgress() {
+    for (const int slot : slots_) unregister_cleanup_file(slot);
+  }
+  void written(const std::string& path) {
+    if (!path.empty() && !is_standard_stream(path)) slots_.push_back(register_cleanup_file(path));
+  }
+
+ private:
+  std::vector<int> slots_;
+};
+
+std::uint64_t max_memory_of(const ExtractOptions& options) {
+  return options.max_memory.empty() ? default_max_memory() : parse_byte_size(options.max_memory);
+}
+
+/// The limits checked on the count a PLY or LAS header declares, before the file is read (a
+/// voxel sample's size is not known before, so then only after).
+void check_limits_of_header(const ExtractOptions& options) {
+  if (is_standard_stream(options.input) || options.voxel > 0.0) return;
+  const std::optional<std::uint64_t> count =
+      header_point_count(options.input, read_options(options));
+  if (count) {
+    check_limits(options.input, static_cast<std::size_t>(*count), options.params,
+                 options.max_points, max_memory_of(options));
+  }
+}
+
+/// The cloud the pipeline runs on: the input, or its voxel sample.
+struct RunCloud {
+  bool downsampled = false;
+  VoxelSample sample;
+};
+
+/// A source given by input index names a point the sample may have dropped: it becomes that
+/// point's position (the nearest kept point is then the source).
+Params params_for_sample(const ExtractOptions& options, const PointCloud& cloud) {
+  Params params = options.params;
+  if (params.source.kind == SourceSpec::Kind::kIndex && params.source.index < cloud.size()) {
+    params.source.kind = SourceSpec::Kind::kCoordinate;
+    params.source.coordinate = cloud.points[params.source.index];
+  }
+  return params;
+}
+
+/// Downsampling, the limits and the pipeline, with the progress line; labels per input point.
+Result extract_with_limits(const ExtractOptions& options, const PointCloud& cloud,
+                           std::ostream& messages) {
+  const std::uint64_t max_memory = max_memory_of(options);
+  RunCloud run_cloud;
+  if (options.voxel > 0.0) {
+    run_cloud.downsampled = true;
+    run_cloud.sample = voxel_downsample(cloud, options.voxel);
+    if (!options.quiet)
+      messages << "geoskel: note: " << options.input << ": --voxel " << options.voxel << " kept "
+               << run_cloud.sample.cloud.size() << " of " << cloud.size() << " points\n";
+  }
+  const PointCloud& points = run_cloud.downsampled ? run_cloud.sample.cloud : cloud;
+  const Params params = run_cloud.downsampled ? params_for_sample(options, cloud) : options.params;
+  // The reader has allocated the points by now (its buffer is gone); the pipeline, which
+  // needs ten to thirty times as much, has not.
+  check_limits(options.input, points.size(), params, options.max_points, max_memory);
+  ProgressLine progress(options.input, options.progress && !options.quiet);
+  RunOptions run;
+  run.progress = [&progress](std::string_view stage, double fraction) {
+    progress.update(stage, fraction);
+  };
+  Result result = extract_skeleton(points, params, run);
+  progress.finish();
+  if (run_cloud.downsampled) result.labels = labels_for_input(result.labels, run_cloud.sample);
+  return result;
 }
 
 void print_summary(const ExtractOptions& options, const PointCloud& cloud, const Result& result,
@@ -203,7 +299,18 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
                   "Leave out components smaller than this (0 = 2 (n + 1), 1 = keep all)")
       ->capture_default_str();
   cmd->add_option("--threads", p.threads, "Worker threads; 0 = all cores")->capture_default_str();
-  cmd->add_flag("-q,--quiet", options.quiet, "No summary line on stderr");
+  cmd->add_option("--max-memory", options.max_memory,
+                  "Refuse a cloud whose estimated peak memory exceeds this (500M, 4G, bytes; "
+                  "K, M, G, T = 2^10 ...); default: 80 % of the physical memory");
+  cmd->add_option("--max-points", options.max_points,
+                  "Refuse a cloud of more points than this (after --voxel); 0 = no limit")
+      ->capture_default_str();
+  cmd->add_option("--voxel", options.voxel,
+                  "Downsample first: of each occupied voxel of this edge (cloud units) keep the "
+                  "point nearest its centroid; every input point still gets its voxel's node; "
+                  "0 = off")
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", options.quiet, "No summary line or progress on stderr");
   return cmd;
 }
 
@@ -223,6 +330,9 @@ int run_extract_command(ExtractOptions& options) {
     if (options.no_fit) options.params.compute_fit = false;
     if (options.paper) apply_paper_method(options.params);
     validate(options.params);
+    if (!options.max_memory.empty()) parse_byte_size(options.max_memory);
+    if (!(options.voxel >= 0.0) || !std::isfinite(options.voxel))
+      throw Error(ErrorKind::kBadParams, "--voxel must be a positive size (0 for none)");
     const ReadOptions read = read_options(options);
     if (is_standard_stream(options.input) && read.format == CloudFormat::kAuto)
       throw Error(ErrorKind::kBadParams,
@@ -248,7 +358,7 @@ int run_extract_command(ExtractOptions& options) {
 int extract_file(const ExtractOptions& options, std::ostream& messages, FileReport* report) {
   const auto start = std::chrono::steady_clock::now();
   for (const std::string* out :
-       {&options.output, &options.labels, &options.tubes, &options.branches}) {
+       {&options.output, &options.labels, &options.tubes, &options.branches, &options.view}) {
     if (out->empty()) continue;
     if (out == &options.output && is_standard_stream(*out)) continue;
     if (out == &options.tubes && !is_tube_mesh_path(*out)) {
@@ -265,6 +375,12 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
       return kExitUsage;
     }
   }
+  if (const std::string twice = output_named_twice(
+          {&options.output, &options.labels, &options.tubes, &options.branches, &options.view});
+      !twice.empty()) {
+    messages << "geoskel: " << twice << ": named by two outputs of this run\n";
+    return kExitUsage;
+  }
   if (!options.view.empty() && !view_unavailable_message().empty()) {
     messages << "geoskel: " << view_unavailable_message() << "\n";
     return kExitFailure;
@@ -273,14 +389,16 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
   Result result;
   ReadInfo read_info;
   try {
+    check_limits_of_header(options);
     cloud = read_input(options, read_info);
     note_dropped_points(options, read_info, messages);
-    result = extract_skeleton(cloud, options.params);
+    result = extract_with_limits(options, cloud, messages);
   } catch (const Error& e) {
     messages << "geoskel: " << describe(e, options.input) << "\n";
     return kExitFailure;
   }
   note_components(options, result, messages);
+  OutputsInProgress outputs;
   // Standard output gets the bytes last, once every file is written: it cannot be taken back.
   std::string standard_output;
   try {
@@ -288,6 +406,7 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
       standard_output = format_skeleton(result, options.output_format);
     else
       write_skeleton(result, options.output);
+    outputs.written(options.output);
   } catch (const Error& e) {
     messages << "geoskel: " << e.what() << "\n";
     return kExitFailure;
@@ -295,6 +414,7 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
   if (!options.labels.empty()) {
     try {
       write_labels_ply(cloud, result.labels, options.labels);
+      outputs.written(options.labels);
     } catch (const Error& e) {
       // Both files or neither: a run that fails leaves nothing behind.
       remove_written(options.output);
@@ -305,6 +425,7 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
   if (!options.tubes.empty()) {
     try {
       write_tubes(result.skeleton, TubeOptions{}, options.tubes);
+      outputs.written(options.tubes);
     } catch (const Error& e) {
       // Every file or none.
       remove_written(options.output);
@@ -316,6 +437,7 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
   if (!options.branches.empty()) {
     try {
       write_branches_json(result.skeleton, options.branches);
+      outputs.written(options.branches);
     } catch (const Error& e) {
       for (const std::string* written : {&options.output, &options.labels, &options.tubes})
         remove_written(*written);

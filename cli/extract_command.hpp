@@ -3,6 +3,7 @@
 // `geoskel extract`: read a cloud, extract its skeleton, write it.
 
 #include <cstddef>
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -35,6 +36,10 @@ struct ExtractOptions {
   bool no_branch_placement = false;
   bool no_circle_fit = false;
   bool no_contour_bridges = false;
+  std::string max_memory;        ///< --max-memory: "4G", "500M", bytes; empty: 80 % of the RAM
+  std::uint64_t max_points = 0;  ///< --max-points: 0 for no limit
+  double voxel = 0.0;            ///< --voxel: downsampling voxel edge, 0 for none
+  bool progress = true;          ///< the progress line on a terminal (batch mode: never)
   Params params;
 };
 

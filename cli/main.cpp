@@ -1,6 +1,8 @@
 // geoskel's command line: a thin layer that parses options and calls the library.
 
+#include <exception>
 #include <iostream>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
@@ -9,6 +11,7 @@
 #include "extract_command.hpp"
 #include "geoskel/version.hpp"
 #include "render_command.hpp"
+#include "signal_cleanup.hpp"
 #include "stats_command.hpp"
 #include "tubes_command.hpp"
 #include "view_command.hpp"
@@ -39,11 +42,22 @@ int main(int argc, char** argv) {
     std::cerr << "geoskel: " << e.what() << " (see geoskel --help)\n";
     return geoskel::cli::kExitUsage;
   }
-  if (extract_command->parsed()) return geoskel::cli::run_extract_command(extract);
-  if (eval_command->parsed()) return geoskel::cli::run_eval_command(eval);
-  if (tubes_command->parsed()) return geoskel::cli::run_tubes_command(tubes);
-  if (stats_command->parsed()) return geoskel::cli::run_stats_command(stats);
-  if (view_command->parsed()) return geoskel::cli::run_view_command(view);
-  if (render_command->parsed()) return geoskel::cli::run_render_command(render);
+  geoskel::cli::install_signal_cleanup();  // an interrupted run leaves no file behind
+  // The commands report the library's Error themselves; anything else (out of memory on a
+  // huge request) still ends in one line and a failure status, never an abort.
+  try {
+    if (extract_command->parsed()) return geoskel::cli::run_extract_command(extract);
+    if (eval_command->parsed()) return geoskel::cli::run_eval_command(eval);
+    if (tubes_command->parsed()) return geoskel::cli::run_tubes_command(tubes);
+    if (stats_command->parsed()) return geoskel::cli::run_stats_command(stats);
+    if (view_command->parsed()) return geoskel::cli::run_view_command(view);
+    if (render_command->parsed()) return geoskel::cli::run_render_command(render);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "geoskel: out of memory\n";
+    return geoskel::cli::kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "geoskel: " << e.what() << "\n";
+    return geoskel::cli::kExitFailure;
+  }
   return geoskel::cli::kExitUsage;
 }

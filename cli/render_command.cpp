@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "cli_messages.hpp"
 #include "exit_codes.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/read.hpp"
@@ -11,13 +12,6 @@
 #include "geoskel/view.hpp"
 
 namespace geoskel::cli {
-namespace {
-
-std::string describe(const Error& error, const std::string& path) {
-  return error.path().empty() ? path + ": " + error.what() : std::string(error.what());
-}
-
-}  // namespace
 
 CLI::App* add_render_command(CLI::App& app, RenderCommandOptions& options) {
   CLI::App* cmd = app.add_subcommand(
@@ -47,6 +41,12 @@ int run_render_command(const RenderCommandOptions& options) {
   if (options.output.empty() && options.stages.empty()) {
     std::cerr << "geoskel: render needs -o PICTURE, --stages DIR or both\n";
     return kExitUsage;
+  }
+  for (const std::string* input : {&options.input, &options.skeleton}) {
+    if (!options.output.empty() && same_file(options.output, *input)) {
+      std::cerr << "geoskel: " << options.output << ": refusing to overwrite an input file\n";
+      return kExitUsage;
+    }
   }
   LabelledCloud input;
   Skeleton skeleton;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cli_messages.hpp"
 #include "exit_codes.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/read.hpp"
@@ -56,8 +57,8 @@ std::string as_text(const std::string& path, const Skeleton& skeleton, const Ske
       "   r_mean angle\n";
   for (std::size_t i = 0; i < s.branches.size(); ++i) {
     const BranchStats& b = s.branches[i];
-    out += cell(static_cast<long long>(i) + 1, 6) + " " +
-           cell(b.parent < 0 ? -1LL : static_cast<long long>(b.parent) + 1, 6) + " " +
+    out += cell(static_cast<long long>(i), 6) + " " + cell(static_cast<long long>(b.parent), 6) +
+           " " +
            cell(static_cast<long long>(b.order), 5) + " " +
            cell(static_cast<long long>(b.strahler_order), 8) + " " +
            cell(static_cast<long long>(b.node_count), 5) + " " + cell(b.length, 10, 4) + " " +
@@ -74,10 +75,10 @@ std::string as_text(const std::string& path, const Skeleton& skeleton, const Ske
     std::string children;
     for (const std::uint32_t c : n.child_branches) {
       if (!children.empty()) children += ',';
-      children += std::to_string(c + 1);
+      children += std::to_string(c);
     }
     out += cell(static_cast<long long>(n.node) + 1, 6) + " " +
-           cell(n.parent_branch < 0 ? -1LL : static_cast<long long>(n.parent_branch) + 1, 6) + " " +
+           cell(static_cast<long long>(n.parent_branch), 6) + " " +
            children + "  " + joined(n.pair_angles_deg, 1) + "  " + cell(n.parent_radius, 0, 4) +
            "  " + joined(n.child_radii, 4) + "  " + cell(n.murray_exponent, 0, 2) + "\n";
   }
@@ -99,9 +100,7 @@ int run_stats_command(const StatsOptions& options) {
   try {
     skeleton = read_skeleton(options.skeleton);
   } catch (const Error& e) {
-    std::cerr << "geoskel: "
-              << (e.path().empty() ? options.skeleton + ": " + e.what() : std::string(e.what()))
-              << "\n";
+    std::cerr << "geoskel: " << describe(e, options.skeleton) << "\n";
     return kExitFailure;
   }
   const SkeletonStats stats = compute_stats(skeleton);

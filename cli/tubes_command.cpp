@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "cli_messages.hpp"
 #include "exit_codes.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/read.hpp"
@@ -39,17 +40,20 @@ int run_tubes_command(const TubesOptions& options) {
               << ": unknown mesh extension (expected .obj, .ply or .stl)\n";
     return kExitUsage;
   }
-  if (options.tubes.sides < 3 || options.tubes.cap_bands < 1) {
-    std::cerr << "geoskel: --sides must be >= 3 and --cap-bands >= 1\n";
+  if (options.tubes.sides < 3 || options.tubes.sides > 4096 || options.tubes.cap_bands < 1 ||
+      options.tubes.cap_bands > 1024) {
+    std::cerr << "geoskel: --sides must be in [3, 4096] and --cap-bands in [1, 1024]\n";
+    return kExitUsage;
+  }
+  if (same_file(options.output, options.skeleton)) {
+    std::cerr << "geoskel: " << options.output << ": refusing to overwrite the input file\n";
     return kExitUsage;
   }
   Skeleton skeleton;
   try {
     skeleton = read_skeleton(options.skeleton);
   } catch (const Error& e) {
-    std::cerr << "geoskel: "
-              << (e.path().empty() ? options.skeleton + ": " + e.what() : std::string(e.what()))
-              << "\n";
+    std::cerr << "geoskel: " << describe(e, options.skeleton) << "\n";
     return kExitFailure;
   }
   try {
@@ -60,9 +64,7 @@ int run_tubes_command(const TubesOptions& options) {
                 << "\n";
     }
   } catch (const Error& e) {
-    std::cerr << "geoskel: "
-              << (e.path().empty() ? options.skeleton + ": " + e.what() : std::string(e.what()))
-              << "\n";
+    std::cerr << "geoskel: " << describe(e, options.skeleton) << "\n";
     return kExitFailure;
   }
   return kExitSuccess;

@@ -3,9 +3,11 @@
 
 #include "view_command.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 
+#include "cli_messages.hpp"
 #include "exit_codes.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/read.hpp"
@@ -14,10 +16,6 @@
 
 namespace geoskel::cli {
 namespace {
-
-std::string describe(const Error& error, const std::string& path) {
-  return error.path().empty() ? path + ": " + error.what() : std::string(error.what());
-}
 
 std::string file_name(const std::string& path) {
   return std::filesystem::path(path).filename().string();
@@ -48,7 +46,28 @@ CLI::App* add_view_command(CLI::App& app, ViewCommandOptions& options) {
   return cmd;
 }
 
+namespace {
+
+/// The page must be .html and must not replace either input; returns the complaint, if any.
+std::string check_view_output(const ViewCommandOptions& options) {
+  std::string extension = std::filesystem::path(options.output).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".html" && extension != ".htm")
+    return options.output + ": the page must be an .html file";
+  for (const std::string* input : {&options.input, &options.skeleton}) {
+    if (same_file(options.output, *input))
+      return options.output + ": refusing to overwrite an input file";
+  }
+  return {};
+}
+
+}  // namespace
+
 int run_view_command(const ViewCommandOptions& options) {
+  if (const std::string why = check_view_output(options); !why.empty()) {
+    std::cerr << "geoskel: " << why << "\n";
+    return kExitUsage;
+  }
   if (const std::string why = view_unavailable_message(); !why.empty()) {
     std::cerr << "geoskel: " << why << "\n";
     return kExitFailure;

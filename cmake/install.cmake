@@ -29,7 +29,7 @@ target_include_directories(geoskel_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
 target_compile_features(geoskel_shared PUBLIC cxx_std_20)
 # The libraries the objects need at link time: what geoskel links, less the header-only ones.
 # A stage that links geoskel to a new library must add it here too.
-target_link_libraries(geoskel_shared PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(geoskel_shared PRIVATE OpenMP::OpenMP_CXX liblzf::liblzf)
 
 set(GEOSKEL_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/geoskel)
 

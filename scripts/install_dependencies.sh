@@ -4,11 +4,12 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config
-  libnanoflann-dev libeigen3-dev libcli11-dev
+  libnanoflann-dev libeigen3-dev libcli11-dev liblzf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-open3d  # the Python module
   python3-vtk9  # the writers' read-back test (tests/write/read_back_with_vtk.py)
   zlib1g-dev chromium python3  # viewer page and pictures; the page's test in headless Chromium
+  clang-14 libclang-rt-14-dev libomp-14-dev  # the libFuzzer targets under fuzz/ (.ci/run)
 )
 # npm installs three.js for the viewer page (package-lock.json); Debian's nodejs and npm unless
 # a node with npm is already there (e.g. from nodesource, whose nodejs carries its own npm).

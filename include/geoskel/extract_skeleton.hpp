@@ -3,6 +3,7 @@
 #include "geoskel/params.hpp"
 #include "geoskel/point_cloud.hpp"
 #include "geoskel/result.hpp"
+#include "geoskel/run_options.hpp"
 
 namespace geoskel {
 
@@ -12,5 +13,8 @@ namespace geoskel {
 /// tree. Throws Error(kBadParams) for invalid parameters and Error(kBadGeometry) for clouds
 /// that cannot be skeletonized (fewer than n + 1 points, non-finite or all-identical points).
 Result extract_skeleton(const PointCloud& cloud, const Params& params = {});
+
+/// The same, reporting progress through `run` (see run_options.hpp); the result is identical.
+Result extract_skeleton(const PointCloud& cloud, const Params& params, const RunOptions& run);
 
 }  // namespace geoskel

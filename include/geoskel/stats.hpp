@@ -90,9 +90,10 @@ SkeletonStats compute_stats(const Skeleton& skeleton);
 /// at least as thick as the parent.
 double murray_exponent(double parent_radius, const std::vector<double>& child_radii);
 
-/// The figures as one JSON object (ids 1-based, as in the skeleton's JSON and SWC; parent -1
-/// for none; NaN and infinity as null), e.g. {"total_length":..,"branch_count":..,
-/// "branches":[{"id":1,"parent":-1,...}],"branch_nodes":[{"node_id":..,...}]}.
+/// The figures as one JSON object (node ids 1-based, as in the skeleton's JSON and SWC; branch
+/// ids 0-based, as in --branches, the cylinder table and the VTK files; parent -1 for none;
+/// NaN and infinity as null), e.g. {"total_length":..,"branch_count":..,
+/// "branches":[{"id":0,"parent":-1,...}],"branch_nodes":[{"node_id":..,...}]}.
 std::string stats_json(const SkeletonStats& stats);
 
 }  // namespace geoskel

@@ -1,4 +1,5 @@
-// The measurements as one JSON object, ids 1-based like the skeleton's own JSON.
+// The measurements as one JSON object: node ids 1-based like the skeleton's own JSON, branch
+// ids 0-based like the branch indices of --branches, the cylinder table and the VTK files.
 
 #include <cmath>
 
@@ -50,8 +51,8 @@ void real_list(std::string& out, const char* name, const std::vector<double>& va
 
 void append_branch(std::string& out, std::size_t index, const BranchStats& b) {
   out += '{';
-  integer_member(out, "id", id_of(static_cast<std::int64_t>(index)), true);
-  integer_member(out, "parent", id_of(b.parent));
+  integer_member(out, "id", static_cast<std::int64_t>(index), true);
+  integer_member(out, "parent", static_cast<std::int64_t>(b.parent));
   integer_member(out, "order", b.order);
   integer_member(out, "strahler_order", b.strahler_order);
   integer_member(out, "first_node_id", id_of(b.first_node));
@@ -70,12 +71,12 @@ void append_branch(std::string& out, std::size_t index, const BranchStats& b) {
 void append_branch_node(std::string& out, const BranchNodeStats& n) {
   out += '{';
   integer_member(out, "node_id", id_of(n.node), true);
-  integer_member(out, "parent_branch", id_of(n.parent_branch));
+  integer_member(out, "parent_branch", static_cast<std::int64_t>(n.parent_branch));
   key(out, "child_branches");
   out += '[';
   for (std::size_t i = 0; i < n.child_branches.size(); ++i) {
     if (i > 0) out += ',';
-    detail::append_number(out, id_of(n.child_branches[i]));
+    detail::append_number(out, static_cast<std::int64_t>(n.child_branches[i]));
   }
   out += ']';
   real_list(out, "pair_angles", n.pair_angles_deg);

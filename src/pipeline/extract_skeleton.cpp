@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <string>
+#include <string_view>
 
 #include "detail/median.hpp"
 #include "detail/spatial_order.hpp"
@@ -53,6 +54,28 @@ class StageClock {
  private:
   std::vector<StageTiming>& timings_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+/// Reports each stage as it starts, with the share of a typical run's time spent before it
+/// (1M points: the neighborhood graph half of it, the fit score a fifth).
+class StageProgress {
+ public:
+  explicit StageProgress(const ProgressCallback& callback) : callback_(callback) {}
+  void starting(std::string_view stage) const {
+    if (!callback_) return;
+    static constexpr struct {
+      std::string_view stage;
+      double fraction;
+    } kStarts[] = {{"neighborhood", 0.00}, {"source", 0.50}, {"geodesic", 0.53}, {"levels", 0.56},
+                   {"sections", 0.65},     {"link", 0.71},   {"refine", 0.74},   {"labels", 0.75},
+                   {"fit", 0.78},          {"done", 1.00}};
+    for (const auto& start : kStarts) {
+      if (start.stage == stage) callback_(stage, start.fraction);
+    }
+  }
+
+ private:
+  const ProgressCallback& callback_;
 };
 
 void check_cloud(const PointCloud& cloud) {
@@ -284,12 +307,18 @@ std::vector<std::int32_t> root_per_component(const Skeleton& skeleton, std::size
 }  // namespace
 
 Result extract_skeleton(const PointCloud& input, const Params& params) {
+  return extract_skeleton(input, params, RunOptions{});
+}
+
+Result extract_skeleton(const PointCloud& input, const Params& params, const RunOptions& run) {
   validate(params);
   check_cloud(input);
   const ThreadScope threads(params.threads);
   Result result;
   result.params = params;
   StageClock clock(result.timings);
+  const StageProgress progress(run.progress);
+  progress.starting("neighborhood");
 
   // Every stage works on the points in Morton order, where neighbours in space are neighbours
   // in memory; results are mapped back to input indices at the end. The skeleton then does
@@ -304,22 +333,28 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
   result.mean_edge_length = mean_edge_length(graph);
   const SourceSpec source_spec = source_in_order(params.source, input, order);
   clock.done("neighborhood");
+  progress.starting("source");
 
   const std::vector<std::uint32_t> sources = choose_sources(cloud, graph, components, source_spec);
   clock.done("source");
+  progress.starting("geodesic");
   const GeodesicField field = compute_geodesic_field(graph, sources);
   clock.done("geodesic");
+  progress.starting("levels");
 
   const LevelSets levels =
       extract_level_sets(graph, field, components, {params.level_count, params.alpha, params.beta});
   clock.done("levels");
+  progress.starting("sections");
   const Sections sections =
       split_sections(cloud, graph, components, field, levels, params.section_rule,
                      params.cut_factor, params.fit_circles);
   clock.done("sections");
+  progress.starting("link");
 
   Skeleton skeleton = link_sections(levels, sections, field);
   clock.done("link");
+  progress.starting("refine");
 
   // Components without a single level get a lone node at the end of the list.
   const std::size_t section_count = skeleton.size();
@@ -330,6 +365,7 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
   }
   const std::vector<std::int32_t> remap = refine(skeleton, params);
   clock.done("refine");
+  progress.starting("labels");
 
   const std::vector<std::int32_t> section_node(
       remap.begin(), remap.begin() + static_cast<std::ptrdiff_t>(section_count));
@@ -344,6 +380,7 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
   const bool has_tubes = std::any_of(skeleton.nodes.begin(), skeleton.nodes.end(),
                                      [](const SkeletonNode& node) { return node.radius > 0.0; });
   if (params.compute_fit && has_tubes) {
+    progress.starting("fit");
     result.labels.fit_distance = fit_distances(input, skeleton);
     result.fit = summarize_fit(result.labels.fit_distance);
     result.has_fit = true;
@@ -371,6 +408,7 @@ Result extract_skeleton(const PointCloud& input, const Params& params) {
   for (const SkeletonNode& node : skeleton.nodes) ++result.components[node.component].node_count;
   result.params.level_count = largest_levels;
   result.skeleton = std::move(skeleton);
+  progress.starting("done");
   return result;
 }
 

@@ -1,11 +1,5 @@
-// LZF decompression, for PCD's binary_compressed data.
-//
-// Written here rather than linked: Debian's liblzf-dev would add a link dependency that every
-// consumer of the installed static library then has to find, for a decoder of some thirty
-// lines. The format (Marc Lehmann's liblzf, as PCL uses it) is: a control byte c; c < 32 starts
-// a literal run of c + 1 bytes; otherwise length = c >> 5 (7 meaning "7 plus the next byte"),
-// and a back-reference to ((c & 31) << 8) + next byte + 1 bytes before the output position,
-// copying length + 2 bytes (overlapping copies repeat).
+// LZF decompression, for PCD's binary_compressed data (PCL compresses with Marc Lehmann's
+// liblzf; Debian's liblzf-dev decodes it).
 #pragma once
 
 #include <cstddef>

@@ -1,7 +1,9 @@
 // P-spline fit: least squares on a cubic B-spline basis plus a difference penalty.
 //
 // Written here rather than taken from a library: Eigen (used for the solve) has no smoothing
-// spline, and the fit is a banded normal-equation system a few dozen unknowns wide.
+// spline; GSL's B-splines (gsl_bspline + gsl_multifit) would do, but GSL is GPL and would bind
+// every user of the library to it; and the fit is a banded normal-equation system a few dozen
+// unknowns wide, a few lines on top of Eigen's sparse Cholesky.
 
 #include "smooth/fit_branch_spline.hpp"
 
@@ -65,7 +67,9 @@ std::vector<double> fit_and_evaluate_spline(const std::vector<double>& t,
   Eigen::SparseMatrix<double> normal(unknowns, unknowns);
   normal.setFromTriplets(entries.begin(), entries.end());
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(normal);
+  if (solver.info() != Eigen::Success) return {};
   const Eigen::VectorXd coefficients = solver.solve(rhs);
+  if (solver.info() != Eigen::Success) return {};
 
   std::vector<double> fitted(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) {

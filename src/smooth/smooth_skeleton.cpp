@@ -69,8 +69,12 @@ class BranchCurve {
   }
 
   std::vector<double> operator()(const std::vector<double>& y) const {
-    return fit_ ? detail::fit_and_evaluate_spline(samples_.t, y, knot_spacing_, penalty_, at_)
-                : interpolate(samples_.t, y, at_);
+    if (fit_) {
+      std::vector<double> fitted =
+          detail::fit_and_evaluate_spline(samples_.t, y, knot_spacing_, penalty_, at_);
+      if (!fitted.empty()) return fitted;
+    }
+    return interpolate(samples_.t, y, at_);
   }
 
  private:
@@ -182,11 +186,31 @@ class SkeletonSmoother {
   std::vector<std::int32_t> new_of_old_;
 };
 
+/// Resampling a long skeleton at a tiny spacing asks for more nodes than any use needs; the
+/// limit turns that into a message instead of an allocation failure.
+constexpr double kMaxSmoothedNodes = 1e7;
+
+void check_node_budget(const Skeleton& skeleton, double spacing) {
+  double length = 0.0;
+  for (const SkeletonNode& node : skeleton.nodes) {
+    if (node.parent >= 0)
+      length +=
+          distance(node.position, skeleton.nodes[static_cast<std::size_t>(node.parent)].position);
+  }
+  const double nodes = length / spacing + static_cast<double>(skeleton.size());
+  if (nodes > kMaxSmoothedNodes) {
+    throw Error(ErrorKind::kLimit, "--smooth " + std::to_string(spacing) + " would give about " +
+                                       std::to_string(static_cast<long long>(nodes)) +
+                                       " nodes (more than 10,000,000); use a larger spacing");
+  }
+}
+
 }  // namespace
 
 std::vector<std::int32_t> smooth_skeleton(Skeleton& skeleton, double spacing) {
   if (!(spacing > 0.0 && std::isfinite(spacing)))
     throw Error(ErrorKind::kBadParams, "--smooth spacing must be a positive number");
+  check_node_budget(skeleton, spacing);
   SkeletonSmoother smoother(skeleton, spacing);
   Skeleton smoothed = smoother.run();
   std::vector<std::int32_t> map = smoother.node_map();

@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "geoskel/error.hpp"
+#include "geoskel/interrupt_cleanup.hpp"
 #include "geoskel/write.hpp"
 
 namespace geoskel {
@@ -50,17 +51,22 @@ void write_file_atomically(const std::string& path, const std::string& contents)
     throw Error(ErrorKind::kIo, "is a directory", path);
 
   const std::string temporary = temporary_path(path);
+  // Registered before it exists, so that an interrupting signal's handler removes it
+  // (interrupt_cleanup.hpp); unlinking a name not yet created is harmless.
+  const int cleanup_slot = register_cleanup_file(temporary);
   // O_EXCL: never write through a file (or a planted link) that already has this name.
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) fail_write(errno, path);
+  if (fd < 0) {
+    unregister_cleanup_file(cleanup_slot);
+    fail_write(errno, path);
+  }
   int error = write_all(fd, contents);
   // close() reports deferred write errors (NFS, quotas), so its result counts too.
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(temporary.c_str());
-    fail_write(error, path);
-  }
+  if (error != 0) ::unlink(temporary.c_str());
+  unregister_cleanup_file(cleanup_slot);
+  if (error != 0) fail_write(error, path);
 }
 
 }  // namespace geoskel

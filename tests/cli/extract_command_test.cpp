@@ -111,6 +111,9 @@ TEST_F(ExtractCommand, UsageErrorsExitWithTwo) {
                        2);
   expect_clean_failure(path("tube.xyz") + " -o " + path("out.swc") + " --levels x", "levels", 2);
   expect_clean_failure(path("tube.xyz") + " -o " + path("out.swc") + " --smooth -1", "smooth", 2);
+  expect_clean_failure(
+      path("tube.xyz") + " -o " + path("out.swc") + " --branches " + path("out.swc"), "two outputs",
+      2);
   expect_clean_failure(path("tube.xyz") + " -o " + path("out.vrml"), "out.vrml", 2);
   expect_clean_failure(path("tube.xyz") + " -o " + path("tube.xyz"), "tube.xyz", 2);
 }

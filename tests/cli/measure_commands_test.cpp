@@ -41,6 +41,12 @@ TEST_F(MeasureCommands, TubesRefusesBadArguments) {
   EXPECT_EQ(lines_of_stderr(), 1) << stderr_;
   EXPECT_FALSE(fs::exists(path("t.obj")));
   EXPECT_FALSE(fs::exists(path("t.vtk")));
+  EXPECT_EQ(run("tubes " + path("y.swc") + " -o " + path("t.obj") + " --sides 5000"), 2);
+  // A skeleton may be .obj or .ply too: the mesh must not replace it.
+  ASSERT_EQ(run("stats " + path("y.swc")), 0);
+  std::filesystem::copy_file(path("y.swc"), path("y.obj"));
+  EXPECT_EQ(run("tubes " + path("y.obj") + " -o " + path("y.obj")), 2);
+  EXPECT_NE(stderr_.find("overwrite"), std::string::npos) << stderr_;
 }
 
 TEST_F(MeasureCommands, StatsPrintsTablesOrJson) {

@@ -30,6 +30,14 @@ class PictureCliTest : public CliTest {
   }
 };
 
+TEST_F(PictureCliTest, ViewNeverReplacesItsInputs) {
+  const std::string before = slurp(path("y.swc"));
+  EXPECT_EQ(run("view " + path("y.xyz") + " " + path("y.swc") + " -o " + path("y.swc")), 2);
+  EXPECT_EQ(lines_of_stderr(), 1) << stderr_;
+  EXPECT_EQ(slurp(path("y.swc")), before);
+  EXPECT_EQ(run("render " + path("y.xyz") + " " + path("y.swc") + " -o " + path("y.xyz")), 2);
+}
+
 TEST_F(PictureCliTest, ViewWritesOnePageOrSaysWhyNot) {
   const int status = run("view " + path("y.xyz") + " " + path("y.swc") + " -o " + path("v.html"));
   if (!view_page_available()) {

@@ -182,8 +182,8 @@ TEST(ComputeStats, EmptyAndJson) {
       stats_json(compute_stats(test::to_skeleton(test::y_junction(6, 6, 0.6, 1))));
   for (const std::string key :
        {"{\"total_length\":", "\"branch_count\":3", "\"branch_node_count\":1", "\"tip_count\":2",
-        "\"max_order\":1", "\"max_strahler_order\":2", "\"id\":1,\"parent\":-1",
-        "\"angle_to_parent\":null", "\"id\":2,\"parent\":1", "\"murray_exponent\":null",
+        "\"max_order\":1", "\"max_strahler_order\":2", "\"id\":0,\"parent\":-1",
+        "\"angle_to_parent\":null", "\"id\":2,\"parent\":0", "\"murray_exponent\":null",
         "\"branch_nodes\":[\n{\"node_id\":"})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   EXPECT_EQ(json.find("nan"), std::string::npos);

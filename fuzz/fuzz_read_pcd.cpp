@@ -1,0 +1,17 @@
+// Fuzz target: the PCD reader (ascii, binary, binary_compressed), from bytes in memory through the
+// public parse_point_cloud.
+#include "fuzz_target.hpp"
+#include "geoskel/error.hpp"
+#include "geoskel/read.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  geoskel::ReadOptions options;
+  options.format = geoskel::CloudFormat::kPcd;
+  try {
+    geoskel::fuzz::check_cloud(
+        geoskel::parse_point_cloud(geoskel::fuzz::as_bytes(data, size), options, "fuzz.pcd"));
+  } catch (const geoskel::Error&) {
+    // Refusing bad input is the expected outcome.
+  }
+  return 0;
+}
