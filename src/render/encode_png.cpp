@@ -1,6 +1,9 @@
 // PNG encoding with zlib: the signature, IHDR, one IDAT of the zlib-compressed scanlines (filter
 // type 0 on every row) and IEND, each chunk with its CRC-32 (zlib's crc32). The format is
-// simple; deflate is zlib's.
+// simple; deflate is zlib's. Not libpng: its write path wants a FILE* or setjmp-based error
+// callbacks, while the picture must go through write_file_atomically as one buffer, and the
+// four chunks of an 8-bit RGB image are a few lines on top of zlib, which the viewer page links
+// anyway.
 #include <cstdint>
 #include <string>
 #include <string_view>

@@ -1,6 +1,7 @@
 // The picture as pixels: a small software rasteriser (square dots for points, discs stamped
-// along each edge for the skeleton) into an RGB buffer. No text: the views are in a fixed order
-// (front, side, top), as the SVG's captions say.
+// along each edge for the skeleton) into an RGB buffer. Not cairo: dots and round strokes are
+// all it draws, and a drawing library would be a second graphics stack for three views. No text:
+// the views are in a fixed order (front, side, top), as the SVG's captions say.
 #include <algorithm>
 #include <cmath>
 
