@@ -58,8 +58,7 @@ std::string as_text(const std::string& path, const Skeleton& skeleton, const Ske
   for (std::size_t i = 0; i < s.branches.size(); ++i) {
     const BranchStats& b = s.branches[i];
     out += cell(static_cast<long long>(i), 6) + " " + cell(static_cast<long long>(b.parent), 6) +
-           " " +
-           cell(static_cast<long long>(b.order), 5) + " " +
+           " " + cell(static_cast<long long>(b.order), 5) + " " +
            cell(static_cast<long long>(b.strahler_order), 8) + " " +
            cell(static_cast<long long>(b.node_count), 5) + " " + cell(b.length, 10, 4) + " " +
            cell(b.chord_length, 10, 4) + " " + cell(b.tortuosity, 10, 4) + " " +
@@ -78,9 +77,9 @@ std::string as_text(const std::string& path, const Skeleton& skeleton, const Ske
       children += std::to_string(c);
     }
     out += cell(static_cast<long long>(n.node) + 1, 6) + " " +
-           cell(static_cast<long long>(n.parent_branch), 6) + " " +
-           children + "  " + joined(n.pair_angles_deg, 1) + "  " + cell(n.parent_radius, 0, 4) +
-           "  " + joined(n.child_radii, 4) + "  " + cell(n.murray_exponent, 0, 2) + "\n";
+           cell(static_cast<long long>(n.parent_branch), 6) + " " + children + "  " +
+           joined(n.pair_angles_deg, 1) + "  " + cell(n.parent_radius, 0, 4) + "  " +
+           joined(n.child_radii, 4) + "  " + cell(n.murray_exponent, 0, 2) + "\n";
   }
   return out;
 }

@@ -12,8 +12,8 @@ bool decompress_lzf(std::string_view in, char* out, std::size_t out_size) {
   constexpr std::size_t kMaxLength = std::numeric_limits<unsigned int>::max();
   if (in.size() > kMaxLength || out_size > kMaxLength) return false;  // liblzf's lengths
   if (out_size == 0) return in.empty();
-  const unsigned int written = lzf_decompress(in.data(), static_cast<unsigned int>(in.size()),
-                                              out, static_cast<unsigned int>(out_size));
+  const unsigned int written = lzf_decompress(in.data(), static_cast<unsigned int>(in.size()), out,
+                                              static_cast<unsigned int>(out_size));
   return written == out_size;
 }
 
