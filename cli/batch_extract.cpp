@@ -20,6 +20,7 @@
 #include "exit_codes.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/read.hpp"
+#include "json_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -105,23 +106,6 @@ std::vector<BatchItem> plan_items(const std::vector<std::string>& files, const s
     }
   }
   return items;
-}
-
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::string json_line(const BatchItem& item) {

@@ -12,6 +12,7 @@
 #include "geoskel/error.hpp"
 #include "geoskel/evaluate.hpp"
 #include "geoskel/read.hpp"
+#include "json_text.hpp"
 
 namespace geoskel::cli {
 namespace {
@@ -22,23 +23,6 @@ std::string json_number(double value) {
   char text[32];
   const auto end = std::to_chars(text, text + sizeof text, value).ptr;
   return std::string(text, end);
-}
-
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::string scale_name(const EvalOptions& options, const SkeletonScore& score) {
