@@ -11,12 +11,14 @@
 #include "extract_command.hpp"
 #include "geoskel/version.hpp"
 #include "render_command.hpp"
+#include "reuse_freed_memory.hpp"
 #include "signal_cleanup.hpp"
 #include "stats_command.hpp"
 #include "tubes_command.hpp"
 #include "view_command.hpp"
 
 int main(int argc, char** argv) {
+  geoskel::cli::reuse_freed_memory();
   CLI::App app{
       "geoskel: skeletal curves (a tree of 3D curves with radii) from 3D scattered data,\n"
       "after Verroust & Lazarus, \"Extracting skeletal curves from 3D scattered data\" (1999)."};

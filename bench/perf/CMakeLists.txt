@@ -20,6 +20,8 @@ target_link_libraries(geoskel_stage_benchmarks PRIVATE geoskel_perf_support geos
 add_executable(geoskel_make_cloud make_cloud.cpp)
 target_link_libraries(geoskel_make_cloud PRIVATE geoskel_perf_support geoskel_warnings)
 
-add_executable(geoskel_stage_times stage_times.cpp)
-target_include_directories(geoskel_stage_times PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The CLI's allocator setting too, so the stage times add up to the CLI's.
+add_executable(geoskel_stage_times stage_times.cpp ${PROJECT_SOURCE_DIR}/cli/reuse_freed_memory.cpp)
+target_include_directories(geoskel_stage_times PRIVATE ${PROJECT_SOURCE_DIR}/src
+                                                       ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(geoskel_stage_times PRIVATE geoskel OpenMP::OpenMP_CXX geoskel_warnings)

@@ -18,6 +18,7 @@
 
 #include "detail/spatial_order.hpp"
 #include "geoskel/geoskel.hpp"
+#include "reuse_freed_memory.hpp"
 
 namespace {
 
@@ -106,6 +107,7 @@ void run_knn_only(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  geoskel::cli::reuse_freed_memory();
   try {
     const Options options = parse(argc, argv);
     if (options.knn_only) {

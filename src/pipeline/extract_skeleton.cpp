@@ -198,18 +198,27 @@ CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& re
   return out;
 }
 
-/// Median edge length per component: its sampling distance.
-std::vector<double> component_spacing(const NeighborhoodGraph& graph,
+/// Per component, the median over its vertices of their spacing (mean edge length): its
+/// sampling distance. The vertices are grouped by component with one counting pass into a
+/// flat array, not per-component vectors grown one by one.
+std::vector<double> component_spacing(const std::vector<float>& vertex_scale,
                                       const GraphComponents& components) {
-  std::vector<std::vector<double>> lengths(components.count());
-  for (std::size_t v = 0; v < graph.vertex_count(); ++v) {
-    for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) {
-      lengths[components.label[v]].push_back(graph.lengths[e]);
-    }
+  std::vector<std::size_t> start(components.count() + 1, 0);
+  for (std::uint32_t label : components.label) ++start[label + 1];
+  for (std::size_t c = 0; c < components.count(); ++c) start[c + 1] += start[c];
+  std::vector<float> grouped(start.back());
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t v = 0; v < vertex_scale.size(); ++v)
+    grouped[fill[components.label[v]]++] = vertex_scale[v];
+  std::vector<double> spacing(components.count(), 0.0);
+  for (std::size_t c = 0; c < components.count(); ++c) {
+    if (start[c] == start[c + 1]) continue;
+    const auto first = grouped.begin() + static_cast<std::ptrdiff_t>(start[c]);
+    const auto last = grouped.begin() + static_cast<std::ptrdiff_t>(start[c + 1]);
+    const auto middle = first + (last - first - 1) / 2;  // the lower middle, as median_in_place
+    std::nth_element(first, middle, last);
+    spacing[c] = static_cast<double>(*middle);
   }
-  std::vector<double> spacing(components.count());
-  for (std::size_t c = 0; c < components.count(); ++c)
-    spacing[c] = detail::median_in_place(lengths[c]);
   return spacing;
 }
 
@@ -225,7 +234,8 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
                            Result& result) {
   const auto largest = static_cast<std::uint32_t>(
       std::max_element(components.size.begin(), components.size.end()) - components.size.begin());
-  const std::vector<double> spacing = component_spacing(graph, components);
+  const std::vector<float> scale = vertex_spacing(graph);
+  const std::vector<double> spacing = component_spacing(scale, components);
   std::vector<bool> tiny(components.count(), false);
   bool any = false;
   for (std::uint32_t c = 0; c < components.count(); ++c) {
@@ -240,7 +250,6 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
   }
   // A stray clump can also hang on to the surface by an edge or two: its points are sampled
   // as sparsely as a stray component's, and are left out (as outliers) the same way.
-  const std::vector<float> scale = vertex_spacing(graph);
   std::vector<float> sorted = scale;
   const double typical = detail::upper_median_in_place(sorted);
   std::vector<std::uint32_t> kept;
