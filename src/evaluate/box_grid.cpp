@@ -23,6 +23,18 @@ double largest_box_edge(const std::vector<Box>& boxes) {
 
 }  // namespace
 
+std::size_t BoxGrid::entry_count(const std::vector<Box>& boxes, std::size_t stop_above) const {
+  std::size_t total = 0;
+  for (const Box& box : boxes) {
+    if (!is_finite_box(box)) continue;
+    const auto a = cell_of(box.lo);
+    const auto b = cell_of(box.hi);
+    total += static_cast<std::size_t>((b[0] - a[0] + 1) * (b[1] - a[1] + 1) * (b[2] - a[2] + 1));
+    if (total > stop_above) break;
+  }
+  return total;
+}
+
 BoxGrid::BoxGrid(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& owners,
                  double cell_size, std::size_t max_cells_per_axis, std::size_t max_cells_per_box) {
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -39,6 +51,10 @@ BoxGrid::BoxGrid(const std::vector<Box>& boxes, const std::vector<std::uint32_t>
   // A box may span at most ~cbrt(max_cells_per_box) cells per axis.
   const double box_edge_cells = std::cbrt(static_cast<double>(max_cells_per_box)) - 1.0;
   cell_ = std::max(cell_, largest_box_edge(boxes) / std::max(1.0, box_edge_cells));
+  // Coarser cells also when all boxes together would list more (cell, box) pairs than a
+  // fixed budget: many long, thin parts spread over a large box (a skeleton of noise) would
+  // otherwise fill and sort tens of millions of pairs for a handful of queries.
+  const std::size_t max_entries = std::max<std::size_t>(kEntryBudget, 8 * boxes.size());
   for (;;) {
     bool fits = true;
     for (int a = 0; a < 3; ++a) {
@@ -46,12 +62,13 @@ BoxGrid::BoxGrid(const std::vector<Box>& boxes, const std::vector<std::uint32_t>
       dims_[static_cast<std::size_t>(a)] = static_cast<std::size_t>(std::floor(extent / cell_)) + 1;
       fits = fits && dims_[static_cast<std::size_t>(a)] <= max_cells_per_axis;
     }
-    if (fits) break;
+    if (fits && entry_count(boxes, max_entries) <= max_entries) break;
     cell_ *= 1.5;
   }
 
   // Every (cell, owner) pair, sorted by cell then owner: deterministic CSR of occupied cells.
   std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
+  entries.reserve(entry_count(boxes, max_entries));
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     if (!is_finite_box(boxes[i])) continue;
     const auto a = cell_of(boxes[i].lo);

@@ -34,7 +34,8 @@ class BoxGrid {
 
   /// boxes[i] belongs to item owners[i] (an item may own several boxes). cell_size: edge of a
   /// cubic cell, > 0; grown when the grid would span more than max_cells_per_axis cells on an
-  /// axis or a box would cover more than about max_cells_per_box cells. Boxes with non-finite
+  /// axis, a box would cover more than about max_cells_per_box cells, or all boxes together
+  /// more than about two million (or 8 per box, if more). Boxes with non-finite
   /// corners are left out.
   BoxGrid(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& owners, double cell_size,
           std::size_t max_cells_per_axis = 4096, std::size_t max_cells_per_box = 4096);
@@ -54,6 +55,10 @@ class BoxGrid {
   bool empty() const { return owners_.empty(); }
 
  private:
+  /// (cell, box) pairs the boxes cover at the current cell size; stops counting above
+  /// stop_above.
+  std::size_t entry_count(const std::vector<Box>& boxes, std::size_t stop_above) const;
+  static constexpr std::size_t kEntryBudget = std::size_t{1} << 21;
   std::array<long, 3> cell_of(Vec3 p) const;
   static std::uint64_t key(long x, long y, long z) {
     return (static_cast<std::uint64_t>(z) << 42) | (static_cast<std::uint64_t>(y) << 21) |

@@ -43,15 +43,19 @@ std::vector<RadiusSegment> model_segments(const Skeleton& skeleton,
   return segments;
 }
 
-/// Each segment cut into pieces no longer than a cell, each piece's box grown by the larger
-/// radius at its ends: the box then holds every ball B(q, r(t)) of the piece, which is what
-/// makes d - r(t) a valid distance for the grid's early stop (see fit_distances).
+/// Each segment cut into pieces no longer than a cell or its radius, whichever is larger, each
+/// piece's box grown by the larger radius at its ends: the box then holds every ball
+/// B(q, r(t)) of the piece, which is what makes d - r(t) a valid distance for the grid's early
+/// stop (see fit_distances). Pieces of a fat segment are as long as they are wide: cut at
+/// the cell size instead, their boxes would overlap each other many times over, and a few
+/// fat segments could list tens of millions of (cell, piece) pairs (a fuzzed case did).
 BoxGrid frustum_grid(const std::vector<RadiusSegment>& segments, double cell) {
   std::vector<Box> boxes;
   std::vector<std::uint32_t> owners;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const RadiusSegment& s = segments[i];
-    const double pieces = std::ceil(distance(s.a, s.b) / cell);
+    const double piece = std::max(cell, std::max(s.radius_a, s.radius_b));
+    const double pieces = std::ceil(distance(s.a, s.b) / piece);
     const auto count = static_cast<std::size_t>(std::clamp(pieces, 1.0, 1e6));
     for (std::size_t k = 0; k < count; ++k) {
       const double t0 = static_cast<double>(k) / static_cast<double>(count);
