@@ -33,13 +33,6 @@ BoxGrid build_grid(const std::vector<RadiusSegment>& segments, double cell_size)
 
 }  // namespace
 
-double closest_parameter(Vec3 a, Vec3 b, Vec3 p) {
-  const Vec3 axis = b - a;
-  const double length_squared = dot(axis, axis);
-  if (!(length_squared > 0.0)) return 0.0;
-  return std::clamp(dot(p - a, axis) / length_squared, 0.0, 1.0);
-}
-
 SegmentIndex::SegmentIndex(std::vector<RadiusSegment> segments, double cell_size)
     : segments_(std::move(segments)), grid_(build_grid(segments_, cell_size)) {}
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -26,7 +27,13 @@ struct NearestOnSegment {
 };
 
 /// Parameter in [0, 1] of the point of segment [a, b] nearest to p (0 for a point segment).
-double closest_parameter(Vec3 a, Vec3 b, Vec3 p);
+// Inline: the fit score calls it some 70 times per input point.
+inline double closest_parameter(Vec3 a, Vec3 b, Vec3 p) {
+  const Vec3 axis = b - a;
+  const double length_squared = dot(axis, axis);
+  if (!(length_squared > 0.0)) return 0.0;
+  return std::clamp(dot(p - a, axis) / length_squared, 0.0, 1.0);
+}
 
 /// Nearest-segment queries over a fixed set of segments, on a uniform grid (see BoxGrid).
 /// Long segments are split into grid-sized pieces so that no box covers many empty cells.

@@ -90,6 +90,76 @@ void add_contour_gaps(NeighborhoodGraph& graph, const PointCloud& cloud,
   }
 }
 
+/// The order-n edges of the lists (minus the cut ones), each with whether it must also be
+/// added in reverse: i -> j is stored in row i, and in row j unless j -> i is an edge too. A
+/// mutual pair (most pairs) is then stored once per row, with no duplicate to sort away.
+struct DirectedEdges {
+  std::size_t order = 0;
+  std::vector<char> kind;  // per (i, rank): 0 cut, 1 kept, 2 kept and added to row j too
+
+  static constexpr char kCut = 0;
+  static constexpr char kKept = 1;
+  static constexpr char kKeptAndReversed = 2;
+};
+
+DirectedEdges directed_edges(const PointCloud& cloud, const detail::NearestNeighborLists& lists,
+                             std::size_t order, double max_edge_ratio) {
+  const std::size_t count = cloud.size();
+  const std::vector<char> cut = edges_to_cut(cloud, lists, order, max_edge_ratio);
+  auto kept = [&](std::size_t i, std::size_t r) { return cut.empty() || cut[i * order + r] == 0; };
+  auto has_edge = [&](std::size_t i, std::uint32_t j) {
+    const std::uint32_t* row = lists.indices.data() + i * lists.row_length;
+    for (std::size_t r = 0; r < order; ++r) {
+      if (row[r] == j && kept(i, r)) return true;
+    }
+    return false;
+  };
+  DirectedEdges edges;
+  edges.order = order;
+  edges.kind.assign(count * order, DirectedEdges::kCut);
+  const auto signed_count = static_cast<std::int64_t>(count);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    for (std::size_t r = 0; r < order; ++r) {
+      if (!kept(i, r)) continue;
+      const std::uint32_t j = lists.indices[i * lists.row_length + r];
+      const bool mutual = has_edge(j, static_cast<std::uint32_t>(i));
+      edges.kind[i * order + r] = mutual ? DirectedEdges::kKept : DirectedEdges::kKeptAndReversed;
+    }
+  }
+  return edges;
+}
+
+/// Sorts each row of a CSR by target and drops repeats (bridges may repeat a kNN edge),
+/// compacting the rows in place when any were dropped.
+void sort_and_deduplicate_rows(std::vector<std::uint32_t>& offsets,
+                               std::vector<std::uint32_t>& targets) {
+  const std::size_t count = offsets.size() - 1;
+  std::vector<std::uint32_t> unique_degree(count);
+  const auto signed_count = static_cast<std::int64_t>(count);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    auto first = targets.begin() + static_cast<std::ptrdiff_t>(offsets[i]);
+    auto last = targets.begin() + static_cast<std::ptrdiff_t>(offsets[i + 1]);
+    std::sort(first, last);
+    unique_degree[i] = static_cast<std::uint32_t>(std::unique(first, last) - first);
+  }
+  bool any_repeat = false;
+  for (std::size_t i = 0; i < count && !any_repeat; ++i)
+    any_repeat = unique_degree[i] != offsets[i + 1] - offsets[i];
+  if (!any_repeat) return;
+  std::uint32_t write = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t read = offsets[i];
+    offsets[i] = write;
+    for (std::uint32_t e = 0; e < unique_degree[i]; ++e) targets[write++] = targets[read + e];
+  }
+  offsets[count] = write;
+  targets.resize(write);
+}
+
 /// Symmetric CSR of the order-n graph: row i holds the n nearest of i and every j that has i
 /// among its n nearest, sorted by index, without repeats; minus the edges too long for the
 /// scale at one end (max_edge_ratio > 0).
@@ -99,66 +169,59 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
                                   double max_edge_ratio) {
   const std::size_t count = cloud.size();
   const auto order = static_cast<std::size_t>(n);
-  const std::vector<char> cut = edges_to_cut(cloud, lists, order, max_edge_ratio);
-  auto kept = [&](std::size_t i, std::size_t r) { return cut.empty() || cut[i * order + r] == 0; };
-  std::vector<std::uint32_t> degree(count, 0);
+  const DirectedEdges edges = directed_edges(cloud, lists, order, max_edge_ratio);
+  auto neighbor = [&](std::size_t i, std::size_t r) {
+    return lists.indices[i * lists.row_length + r];
+  };
+  std::vector<std::uint64_t> degree(count, 0);
   for (std::size_t i = 0; i < count; ++i) {
     for (std::size_t r = 0; r < order; ++r) {
-      const std::uint32_t j = lists.indices[i * lists.row_length + r];
-      if (!kept(i, r)) continue;
+      const char kind = edges.kind[i * order + r];
+      if (kind == DirectedEdges::kCut) continue;
       ++degree[i];
-      ++degree[j];
+      if (kind == DirectedEdges::kKeptAndReversed) ++degree[neighbor(i, r)];
     }
   }
   for (const auto& [i, j] : bridges) {
     ++degree[i];
     ++degree[j];
   }
-  std::vector<std::uint64_t> start(count + 1, 0);
-  for (std::size_t i = 0; i < count; ++i) start[i + 1] = start[i] + degree[i];
-  if (start[count] > 0xFFFFFFF0ull) {
+  std::uint64_t total = 0;
+  for (std::uint64_t d : degree) total += d;
+  if (total > 0xFFFFFFF0ull) {
     throw Error(ErrorKind::kLimit, "neighborhood graph too large for 32-bit indices");
-  }
-  std::vector<std::uint32_t> raw(start[count]);
-  std::vector<std::uint64_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < count; ++i) {
-    for (std::size_t r = 0; r < order; ++r) {
-      const std::uint32_t j = lists.indices[i * lists.row_length + r];
-      if (!kept(i, r)) continue;
-      raw[fill[i]++] = j;
-      raw[fill[j]++] = static_cast<std::uint32_t>(i);
-    }
-  }
-  for (const auto& [i, j] : bridges) {
-    raw[fill[i]++] = j;
-    raw[fill[j]++] = i;
-  }
-  // Sort and deduplicate each row in place, then compact.
-  std::vector<std::uint32_t> unique_degree(count);
-  const auto signed_count = static_cast<std::int64_t>(count);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t s = 0; s < signed_count; ++s) {
-    const auto i = static_cast<std::size_t>(s);
-    auto first = raw.begin() + static_cast<std::ptrdiff_t>(start[i]);
-    auto last = raw.begin() + static_cast<std::ptrdiff_t>(start[i + 1]);
-    std::sort(first, last);
-    unique_degree[i] = static_cast<std::uint32_t>(std::unique(first, last) - first);
   }
   NeighborhoodGraph graph;
   graph.neighbor_count = n;
   graph.offsets.assign(count + 1, 0);
   for (std::size_t i = 0; i < count; ++i)
-    graph.offsets[i + 1] = graph.offsets[i] + unique_degree[i];
+    graph.offsets[i + 1] = graph.offsets[i] + static_cast<std::uint32_t>(degree[i]);
   graph.targets.resize(graph.offsets[count]);
-  graph.lengths.resize(graph.offsets[count]);
+  // degree becomes the fill position of each row.
+  for (std::size_t i = 0; i < count; ++i) degree[i] = graph.offsets[i];
+  for (std::size_t i = 0; i < count; ++i) {
+    for (std::size_t r = 0; r < order; ++r) {
+      const char kind = edges.kind[i * order + r];
+      if (kind == DirectedEdges::kCut) continue;
+      const std::uint32_t j = neighbor(i, r);
+      graph.targets[degree[i]++] = j;
+      if (kind == DirectedEdges::kKeptAndReversed)
+        graph.targets[degree[j]++] = static_cast<std::uint32_t>(i);
+    }
+  }
+  for (const auto& [i, j] : bridges) {
+    graph.targets[degree[i]++] = j;
+    graph.targets[degree[j]++] = i;
+  }
+  sort_and_deduplicate_rows(graph.offsets, graph.targets);
+  graph.lengths.resize(graph.targets.size());
+  const auto signed_count = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
     const auto i = static_cast<std::size_t>(s);
-    for (std::uint32_t e = 0; e < unique_degree[i]; ++e) {
-      const std::uint32_t j = raw[start[i] + e];
-      graph.targets[graph.offsets[i] + e] = j;
-      graph.lengths[graph.offsets[i] + e] =
-          static_cast<float>(distance(cloud.points[i], cloud.points[j]));
+    for (std::uint32_t e = graph.offsets[i]; e < graph.offsets[i + 1]; ++e) {
+      graph.lengths[e] =
+          static_cast<float>(distance(cloud.points[i], cloud.points[graph.targets[e]]));
     }
   }
   add_contour_gaps(graph, cloud, bridges);
