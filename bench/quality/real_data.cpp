@@ -10,7 +10,6 @@
 #include "evaluate_real_case.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/read.hpp"
-#include "read_off_vertices.hpp"
 
 namespace geoskel::bench {
 namespace {
@@ -146,7 +145,7 @@ bool attach_radii(const std::string& path, Skeleton& reference) {
 
 void add_aorta(const std::string& folder, std::vector<RealCase>& cases,
                std::vector<std::string>& notes) {
-  auto cloud = read_off_vertices(folder + "/vessels/aorta-surface.off");
+  auto cloud = read_cloud(folder + "/vessels/aorta-surface.off");
   auto reference = read_reference(folder + "/vessels/aorta-centerline.obj");
   if (!cloud || !reference ||
       !attach_radii(folder + "/vessels/aorta-centerline_points_radius.txt", *reference)) {
@@ -154,8 +153,8 @@ void add_aorta(const std::string& folder, std::vector<RealCase>& cases,
     return;
   }
   notes.push_back(
-      "aorta: the OFF surface's vertices, read by the benchmark's own minimal OFF parser "
-      "(src/read/ has no OFF reader); r = vmtk's maximum inscribed sphere radius; source auto. "
+      "aorta: the OFF surface's vertices (read_point_cloud); r = vmtk's maximum inscribed "
+      "sphere radius; source auto. "
       "The vmtk centerline is a reference, not truth.");
   cases.push_back({"aorta (vmtk)", "surface vertices", std::move(*cloud), std::move(*reference),
                    0.0, SourceSpec{}});
