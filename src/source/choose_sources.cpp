@@ -56,9 +56,6 @@ std::vector<std::uint32_t> choose_sources(const PointCloud& cloud, const Neighbo
   if (spec.kind == SourceSpec::Kind::kExtreme) {
     return extreme_per_component(cloud, components, spec.axis, spec.highest);
   }
-  // The paper's heuristic: x_0 is the first point, x_s the farthest from it in the graph.
-  std::vector<std::uint32_t> sources =
-      compute_geodesic_field(graph, first_vertex_per_component(components)).farthest;
   std::uint32_t fixed = kNoVertex;
   if (spec.kind == SourceSpec::Kind::kIndex) {
     if (spec.index >= cloud.size()) {
@@ -70,6 +67,12 @@ std::vector<std::uint32_t> choose_sources(const PointCloud& cloud, const Neighbo
   } else if (spec.kind == SourceSpec::Kind::kCoordinate) {
     fixed = nearest_point(cloud, spec.coordinate);
   }
+  // A given point fixes its own component's source; the others (if any) take the paper's
+  // heuristic: x_0 is the first point, x_s the farthest from it in the graph. That costs a
+  // whole Dijkstra run, so it is skipped when the given point settles every component.
+  if (fixed != kNoVertex && components.count() == 1) return {fixed};
+  std::vector<std::uint32_t> sources =
+      compute_geodesic_field(graph, first_vertex_per_component(components)).farthest;
   if (fixed != kNoVertex) sources[components.label[fixed]] = fixed;
   return sources;
 }
