@@ -1,4 +1,4 @@
-// quality_benchmark [--quick] [--markdown FILE] [DATA_FOLDER]
+// quality_benchmark [--quick] [--default-only] [--markdown FILE] [DATA_FOLDER]
 //
 // Skeleton quality of geoskel's default against the paper's method: the seeded synthetic suite
 // (shape families x scan conditions) scored against the true centerlines, a summary against
@@ -26,6 +26,7 @@ using namespace geoskel::bench;
 
 struct Options {
   bool quick = false;
+  bool default_only = false;  // skip the paper's configuration (half the time)
   std::string markdown;
   std::string data = GEOSKEL_SHARED_DATA_DIR;
 };
@@ -35,6 +36,8 @@ bool parse(int argc, char** argv, Options& options) {
     const std::string arg = argv[i];
     if (arg == "--quick") {
       options.quick = true;
+    } else if (arg == "--default-only") {
+      options.default_only = true;
     } else if (arg == "--markdown" && i + 1 < argc) {
       options.markdown = argv[++i];
     } else if (!arg.empty() && arg[0] != '-') {
@@ -104,10 +107,12 @@ std::vector<geoskel::bench::SuiteShape> branching_shapes(bool quick) {
 int main(int argc, char** argv) {
   Options options;
   if (!parse(argc, argv, options)) {
-    std::cerr << "usage: quality_benchmark [--quick] [--markdown FILE] [DATA_FOLDER]\n";
+    std::cerr << "usage: quality_benchmark [--quick] [--default-only] [--markdown FILE] "
+                 "[DATA_FOLDER]\n";
     return 2;
   }
-  const auto configs = configurations();
+  auto configs = configurations();
+  if (options.default_only) configs.resize(1);
   std::vector<std::string> names;
   for (const auto& c : configs) names.push_back(c.name);
 
