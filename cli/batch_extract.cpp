@@ -37,8 +37,39 @@ struct BatchItem {
   bool done = false;
 };
 
-/// Every input file: files as given, folders as their point-cloud files (by extension),
-/// sorted by name so that the order does not depend on the file system.
+/// True for a folder entry to run: a regular file, or one that cannot be looked at (a dangling
+/// link, no permission), which then fails alone with its own message instead of failing the
+/// whole folder. Other kinds (folders, FIFOs that would block the reader) are left out.
+bool is_file_to_run(const fs::directory_entry& entry) {
+  std::error_code ec;
+  const fs::file_status status = entry.status(ec);
+  if (ec || status.type() == fs::file_type::not_found || status.type() == fs::file_type::unknown)
+    return true;
+  return fs::is_regular_file(status);
+}
+
+/// A folder's point-cloud files (by extension), sorted by name so that the order does not
+/// depend on the file system.
+std::vector<std::string> list_folder(const std::string& folder) {
+  std::error_code ec;
+  fs::directory_iterator entry(folder, ec);
+  std::vector<std::string> listed;
+  for (; !ec && entry != fs::directory_iterator(); entry.increment(ec)) {
+    const std::string path = entry->path().string();
+    if (cloud_format_of_path(path) != CloudFormat::kAuto && is_file_to_run(*entry))
+      listed.push_back(path);
+  }
+  if (ec) throw Error(ErrorKind::kIo, "cannot list the folder: " + ec.message(), folder);
+  if (listed.empty()) {
+    throw Error(ErrorKind::kIo,
+                "no point-cloud files in the folder (extensions: " + cloud_format_names() + ")",
+                folder);
+  }
+  std::sort(listed.begin(), listed.end());
+  return listed;
+}
+
+/// Every input file: files as given, folders as their point-cloud files.
 std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
   std::vector<std::string> files;
   for (const std::string& input : inputs) {
@@ -47,20 +78,7 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
       files.push_back(input);
       continue;
     }
-    std::vector<std::string> listed;
-    for (const fs::directory_entry& entry : fs::directory_iterator(input, ec)) {
-      const std::string path = entry.path().string();
-      if (entry.is_regular_file(ec) && cloud_format_of_path(path) != CloudFormat::kAuto) {
-        listed.push_back(path);
-      }
-    }
-    if (ec) throw Error(ErrorKind::kIo, "cannot list the folder: " + ec.message(), input);
-    if (listed.empty()) {
-      throw Error(ErrorKind::kIo,
-                  "no point-cloud files in the folder (extensions: " + cloud_format_names() + ")",
-                  input);
-    }
-    std::sort(listed.begin(), listed.end());
+    const std::vector<std::string> listed = list_folder(input);
     files.insert(files.end(), listed.begin(), listed.end());
   }
   return files;
@@ -108,17 +126,26 @@ std::vector<BatchItem> plan_items(const std::vector<std::string>& files, const s
   return items;
 }
 
+/// ,"notes":[...] when the run had notes (batch mode is quiet: this is where they go), else "".
+std::string json_notes(const std::vector<std::string>& notes) {
+  if (notes.empty()) return "";
+  std::string out = ",\"notes\":[";
+  for (std::size_t i = 0; i < notes.size(); ++i) out += (i > 0 ? "," : "") + json_string(notes[i]);
+  return out + "]";
+}
+
 std::string json_line(const BatchItem& item) {
   std::ostringstream line;
   line << "{\"input\":" << json_string(item.input) << ",\"output\":" << json_string(item.output);
   if (!item.error.empty()) {
-    line << ",\"error\":" << json_string(item.error) << "}\n";
+    line << ",\"error\":" << json_string(item.error) << json_notes(item.report.notes) << "}\n";
     return line.str();
   }
   line.precision(3);
   line << ",\"points\":" << item.report.points << ",\"nodes\":" << item.report.nodes
-       << ",\"branch_nodes\":" << item.report.branch_nodes << ",\"seconds\":" << std::fixed
-       << item.seconds << "}\n";
+       << ",\"branch_nodes\":" << item.report.branch_nodes;
+  if (item.report.loops > 0) line << ",\"loops\":" << item.report.loops;
+  line << ",\"seconds\":" << std::fixed << item.seconds << json_notes(item.report.notes) << "}\n";
   return line.str();
 }
 

@@ -8,7 +8,10 @@
 // (extract_file), so every output has the bytes a single run would give it. One JSON line per
 // file goes to standard output, in input order, each as soon as it and every file before it
 // are done: {"input", "output", "points", "nodes", "branch_nodes", "seconds"} or
-// {"input", "output", "error"}. A failed file never stops the others.
+// {"input", "output", "error"}, either with "notes": [...] when the run had notes (the lines a
+// single run prints as "geoskel: note: ...", such as NaN points left out). A failed file never
+// stops the others; in a folder, an entry that cannot be looked at (a dangling link) is such a
+// failed file.
 
 #include "extract_command.hpp"
 

@@ -20,8 +20,8 @@
 #include "geoskel/error.hpp"
 #include "geoskel/extract_skeleton.hpp"
 #include "geoskel/header_point_count.hpp"
-#include "geoskel/interrupt_cleanup.hpp"
 #include "geoskel/read.hpp"
+#include "geoskel/staged_writes.hpp"
 #include "geoskel/write.hpp"
 #include "memory_limits.hpp"
 #include "progress_line.hpp"
@@ -53,16 +53,21 @@ PointCloud read_input(const ExtractOptions& options, ReadInfo& info) {
   return read_point_cloud(options.input, read, &info);
 }
 
-void note_dropped_points(const ExtractOptions& options, const ReadInfo& info,
-                         std::ostream& messages) {
-  if (info.dropped_invalid_points == 0 || options.quiet) return;
-  messages << "geoskel: note: " << options.input << ": " << info.dropped_invalid_points
-           << " points with NaN coordinates (no return) left out\n";
+/// A note on the run: on `messages` unless quiet, and in the report either way, so that batch
+/// mode, which is quiet, still gives it (in the file's JSON line).
+void note(const ExtractOptions& options, const std::string& text, std::ostream& messages,
+          FileReport* report) {
+  if (!options.quiet) messages << "geoskel: note: " << options.input << ": " << text << "\n";
+  if (report != nullptr) report->notes.push_back(text);
 }
 
-/// Removes a file the run wrote, unless it went to standard output.
-void remove_written(const std::string& path) {
-  if (!path.empty() && !is_standard_stream(path)) std::remove(path.c_str());
+void note_dropped_points(const ExtractOptions& options, const ReadInfo& info,
+                         std::ostream& messages, FileReport* report) {
+  if (info.dropped_invalid_points == 0) return;
+  note(options,
+       std::to_string(info.dropped_invalid_points) +
+           " points with NaN coordinates (no return) left out",
+       messages, report);
 }
 
 /// The first output path named twice among the run's outputs (as the same file, whether it
@@ -81,22 +86,25 @@ std::string output_named_twice(const std::vector<const std::string*>& outputs) {
   return {};
 }
 
-/// The outputs written so far, removed by the signal handler (signal_cleanup.hpp) if the run
-/// is interrupted before it finishes; forgotten, and kept, once it has.
-class OutputsInProgress {
+/// An output folder (--stages) this run creates, removed again, if still empty, when the run
+/// fails: a failed run leaves nothing behind.
+class FolderOfTheRun {
  public:
-  OutputsInProgress() = default;
-  OutputsInProgress(const OutputsInProgress&) = delete;
-  OutputsInProgress& operator=(const OutputsInProgress&) = delete;
-  ~OutputsInProgress() {
-    for (const int slot : slots_) unregister_cleanup_file(slot);
+  explicit FolderOfTheRun(const std::string& path) {
+    std::error_code ec;
+    if (!path.empty() && !std::filesystem::exists(path, ec) && !ec) path_ = path;
   }
-  void written(const std::string& path) {
-    if (!path.empty() && !is_standard_stream(path)) slots_.push_back(register_cleanup_file(path));
+  FolderOfTheRun(const FolderOfTheRun&) = delete;
+  FolderOfTheRun& operator=(const FolderOfTheRun&) = delete;
+  ~FolderOfTheRun() {
+    std::error_code ec;
+    if (!path_.empty() && !kept_) std::filesystem::remove(path_, ec);  // only if empty
   }
+  void keep() { kept_ = true; }
 
  private:
-  std::vector<int> slots_;
+  std::string path_;
+  bool kept_ = false;
 };
 
 std::uint64_t max_memory_of(const ExtractOptions& options) {
@@ -134,15 +142,16 @@ Params params_for_sample(const ExtractOptions& options, const PointCloud& cloud)
 
 /// Downsampling, the limits and the pipeline, with the progress line; labels per input point.
 Result extract_with_limits(const ExtractOptions& options, const PointCloud& cloud,
-                           std::ostream& messages) {
+                           std::ostream& messages, FileReport* report) {
   const std::uint64_t max_memory = max_memory_of(options);
   RunCloud run_cloud;
   if (options.voxel > 0.0) {
     run_cloud.downsampled = true;
     run_cloud.sample = voxel_downsample(cloud, options.voxel);
-    if (!options.quiet)
-      messages << "geoskel: note: " << options.input << ": --voxel " << options.voxel << " kept "
-               << run_cloud.sample.cloud.size() << " of " << cloud.size() << " points\n";
+    std::ostringstream text;
+    text << "--voxel " << options.voxel << " kept " << run_cloud.sample.cloud.size() << " of "
+         << cloud.size() << " points";
+    note(options, text.str(), messages, report);
   }
   const PointCloud& points = run_cloud.downsampled ? run_cloud.sample.cloud : cloud;
   const Params params = run_cloud.downsampled ? params_for_sample(options, cloud) : options.params;
@@ -167,6 +176,7 @@ void print_summary(const ExtractOptions& options, const PointCloud& cloud, const
        << " points, n=" << result.params.neighbor_count << ", k=" << result.params.level_count
        << ", " << result.skeleton.size() << " nodes, " << count_branch_nodes(result.skeleton)
        << " branch nodes";
+  if (result.params.keep_loops) line << ", " << count_loops(result.skeleton) << " loops";
   if (result.components.size() > 1) line << ", " << result.components.size() << " components";
   if (result.outlier_count > 0) line << ", " << result.outlier_count << " outliers left out";
   if (result.dropped_component_count > 0) {
@@ -187,12 +197,14 @@ void print_summary(const ExtractOptions& options, const PointCloud& cloud, const
   messages << line.str();
 }
 
-void note_components(const ExtractOptions& options, const Result& result, std::ostream& messages) {
-  if (result.components.size() <= 1 || options.quiet) return;
-  messages << "geoskel: note: " << options.input << ": the neighborhood graph has "
-           << result.components.size()
-           << " connected components at n=" << result.params.neighbor_count
-           << "; the output has one tree per component\n";
+void note_components(const ExtractOptions& options, const Result& result, std::ostream& messages,
+                     FileReport* report) {
+  if (result.components.size() <= 1) return;
+  note(options,
+       "the neighborhood graph has " + std::to_string(result.components.size()) +
+           " connected components at n=" + std::to_string(result.params.neighbor_count) +
+           "; the output has one tree per component",
+       messages, report);
 }
 
 }  // namespace
@@ -281,6 +293,9 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
   cmd->add_flag("--no-contour-bridges", options.no_contour_bridges,
                 "Do not link contours whose points' nearest neighbours all lie along a line "
                 "(planar scans, scan lines) across their gaps");
+  cmd->add_flag("--keep-loops", p.keep_loops,
+                "Where branches merge again (a torus, vessels that rejoin), add a loop edge "
+                "instead of cutting the curve open; the summary counts the loops");
   cmd->add_flag("--paper", options.paper,
                 "The method as published: --sections paper, --min-neighbors 5, no spur "
                 "pruning, no cap trimming, no branch placement (for comparison)");
@@ -391,14 +406,19 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
   try {
     check_limits_of_header(options);
     cloud = read_input(options, read_info);
-    note_dropped_points(options, read_info, messages);
-    result = extract_with_limits(options, cloud, messages);
+    note_dropped_points(options, read_info, messages, report);
+    result = extract_with_limits(options, cloud, messages, report);
   } catch (const Error& e) {
     messages << "geoskel: " << describe(e, options.input) << "\n";
     return kExitFailure;
   }
-  note_components(options, result, messages);
-  OutputsInProgress outputs;
+  note_components(options, result, messages, report);
+  // Every output is made in its temporary file first and put in place only once all of them
+  // are made: a run that fails (or is interrupted) leaves the files it would have replaced as
+  // they were, and no new one (staged_writes.hpp).
+  // The folder first, so that it goes after the staged pictures in it are removed.
+  FolderOfTheRun stages_folder(options.stages);
+  StagedWrites staged;
   // Standard output gets the bytes last, once every file is written: it cannot be taken back.
   std::string standard_output;
   try {
@@ -406,7 +426,6 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
       standard_output = format_skeleton(result, options.output_format);
     else
       write_skeleton(result, options.output);
-    outputs.written(options.output);
   } catch (const Error& e) {
     messages << "geoskel: " << e.what() << "\n";
     return kExitFailure;
@@ -414,10 +433,7 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
   if (!options.labels.empty()) {
     try {
       write_labels_ply(cloud, result.labels, options.labels);
-      outputs.written(options.labels);
     } catch (const Error& e) {
-      // Both files or neither: a run that fails leaves nothing behind.
-      remove_written(options.output);
       messages << "geoskel: " << e.what() << "\n";
       return kExitFailure;
     }
@@ -425,11 +441,7 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
   if (!options.tubes.empty()) {
     try {
       write_tubes(result.skeleton, TubeOptions{}, options.tubes);
-      outputs.written(options.tubes);
     } catch (const Error& e) {
-      // Every file or none.
-      remove_written(options.output);
-      if (!options.labels.empty()) std::remove(options.labels.c_str());
       messages << "geoskel: " << describe(e, options.tubes) << "\n";
       return kExitFailure;
     }
@@ -437,21 +449,21 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
   if (!options.branches.empty()) {
     try {
       write_branches_json(result.skeleton, options.branches);
-      outputs.written(options.branches);
     } catch (const Error& e) {
-      for (const std::string* written : {&options.output, &options.labels, &options.tubes})
-        remove_written(*written);
       messages << "geoskel: " << describe(e, options.branches) << "\n";
       return kExitFailure;
     }
   }
   if (!write_extract_pictures(options.input, options.output, options.view, options.stages, cloud,
-                              result, messages)) {
-    for (const std::string* written :
-         {&options.output, &options.labels, &options.tubes, &options.branches})
-      remove_written(*written);
+                              result, messages))
+    return kExitFailure;
+  try {
+    staged.commit();
+  } catch (const Error& e) {
+    messages << "geoskel: " << e.what() << "\n";
     return kExitFailure;
   }
+  stages_folder.keep();
   if (is_standard_stream(options.output)) std::cout << standard_output << std::flush;
   if (!options.quiet) {
     const double seconds =
@@ -459,7 +471,10 @@ int extract_file(const ExtractOptions& options, std::ostream& messages, FileRepo
     print_summary(options, cloud, result, seconds, messages);
   }
   if (report != nullptr) {
-    *report = {cloud.size(), result.skeleton.size(), count_branch_nodes(result.skeleton)};
+    report->points = cloud.size();
+    report->nodes = result.skeleton.size();
+    report->branch_nodes = count_branch_nodes(result.skeleton);
+    report->loops = count_loops(result.skeleton);
   }
   return kExitSuccess;
 }

@@ -54,12 +54,17 @@ struct FileReport {
   std::size_t points = 0;
   std::size_t nodes = 0;
   std::size_t branch_nodes = 0;
+  std::size_t loops = 0;  ///< loop edges (count_loops); 0 unless --keep-loops
+  /// The run's notes ("3 points with NaN coordinates (no return) left out"), without the
+  /// "geoskel: note: INPUT: " of stderr; kept whether or not the run is quiet, or succeeds.
+  std::vector<std::string> notes;
 };
 
 /// The work of one file, shared by single and batch mode: reads options.input, extracts and
 /// writes options.output and the other outputs, with options.params already parsed. Notes,
 /// the summary line (unless quiet) and the one error line go to `messages`; returns the exit
-/// status and fills `report` on success.
+/// status and fills `report` on success (its notes also on failure). The outputs are all
+/// written or none: those that exist already are replaced only once every one is made.
 int extract_file(const ExtractOptions& options, std::ostream& messages,
                  FileReport* report = nullptr);
 

@@ -1,5 +1,6 @@
 // The handler does only async-signal-safe things: unlink() the registered files, restore the
-// default action and re-raise the signal.
+// default action and re-raise the signal. During the renames of a run's outputs it only keeps
+// the signal, which the end of the renames raises again (interrupt_cleanup.hpp).
 #include "signal_cleanup.hpp"
 
 #include <signal.h>
@@ -10,6 +11,7 @@ namespace geoskel::cli {
 namespace {
 
 void remove_files_and_die(int signal_number) {
+  if (defer_signal_while_committing(signal_number)) return;
   remove_registered_files();
   ::signal(signal_number, SIG_DFL);
   ::raise(signal_number);

@@ -1,8 +1,10 @@
 #pragma once
 
-// SIGINT, SIGTERM (and SIGHUP) during a run: every temporary file and every output of the
-// unfinished run is removed (geoskel/interrupt_cleanup.hpp), then the process dies of the
-// signal as it would have without the handler, so callers see the usual 128 + N status.
+// SIGINT, SIGTERM (and SIGHUP) during a run: every temporary file is removed
+// (geoskel/interrupt_cleanup.hpp); the outputs of the unfinished run were never put in place
+// (geoskel/staged_writes.hpp), and a signal during their renames waits for the last one. Then
+// the process dies of the signal as it would have without the handler, so callers see the
+// usual 128 + N status.
 
 namespace geoskel::cli {
 

@@ -129,7 +129,8 @@ bool write_extract_pictures(const std::string& input, const std::string& output,
       write_stage_pictures(cloud, result.skeleton, values, options, stages);
     }
   } catch (const Error& e) {
-    if (!view.empty() && target != view) std::filesystem::remove(view);
+    // The page, if made, is only staged (extract_file's StagedWrites): dropping the staging
+    // removes it, and a page already at `view` from an earlier run stays.
     messages << "geoskel: " << describe(e, target) << "\n";
     return false;
   }

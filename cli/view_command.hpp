@@ -28,7 +28,8 @@ CLI::App* add_view_command(CLI::App& app, ViewCommandOptions& options);
 int run_view_command(const ViewCommandOptions& options);
 
 /// After `geoskel extract`: the viewer page at `view` and the stage pictures under `stages`
-/// (either may be empty). Returns false after writing the one error line to `messages`.
+/// (either may be empty). Returns false after writing the one error line to `messages`. Meant
+/// to run under the caller's StagedWrites, which removes a page made before a failure.
 bool write_extract_pictures(const std::string& input, const std::string& output,
                             const std::string& view, const std::string& stages,
                             const PointCloud& cloud, const Result& result, std::ostream& messages);

@@ -219,8 +219,9 @@ void bind_array_access(py::class_<Object>& cls, const std::vector<std::string>& 
   cls.def("__len__", [](const Object& o) { return py::len(o.arrays["radii"]); });
 }
 
-const std::vector<std::string> kSkeletonNames = {
-    "nodes", "radii", "parents", "levels", "node_components", "edges", "branch_nodes"};
+const std::vector<std::string> kSkeletonNames = {"nodes",      "radii",           "parents",
+                                                 "levels",     "node_components", "edges",
+                                                 "loop_edges", "branch_nodes"};
 
 std::string extract_doc() {
   return "extract(points, **params) -> Result\n\n"
@@ -230,7 +231,8 @@ std::string extract_doc() {
          "params: keywords over geoskel::Params' defaults (unknown ones raise TypeError):\n" +
          describe_keywords() +
          "\nReturns a Result: nodes (M, 3), radii (M,), parents (M,) int32 (-1 at a root),\n"
-         "levels, node_components, edges (E, 2) as (parent, child), branch_nodes; labels\n"
+         "levels, node_components, edges (E, 2) as (parent, child), loop_edges (L, 2)\n"
+         "(extra, non-tree edges; empty unless keep_loops), branch_nodes; labels\n"
          "(dict of (N,) arrays: node, distance, level, component); params (as used, after\n"
          "the automatic choices), components (one dict per connected component), counts of\n"
          "points left out, fit (the tubes' fit to the points, or None), timings. Units are the "

@@ -160,6 +160,8 @@ const std::vector<Keyword>& keywords() {
                      &OutlierOptions::neighbor_count),
       member("min_component_points", "leave out smaller components (0 = 2 (n + 1), 1 keeps all)",
              &Params::min_component_points),
+      member("keep_loops", "add loop edges where branches merge again (Skeleton.loop_edges)",
+             &Params::keep_loops),
       member("compute_fit", "score the tubes' fit to the points (Result.fit, labels)",
              &Params::compute_fit),
       member("threads", "worker threads, 0 = all cores; results do not depend on it",

@@ -132,6 +132,15 @@ py::dict skeleton_to_arrays(const Skeleton& skeleton) {
   out["levels"] = vector_to_array(levels);
   out["node_components"] = vector_to_array(components);
   out["edges"] = edge_array;
+  // Extra, non-tree edges (Params::keep_loops), (L, 2) node indices; empty without loops.
+  py::array_t<std::int32_t> loop_array(
+      {static_cast<py::ssize_t>(skeleton.loop_edges.size()), py::ssize_t{2}});
+  std::int32_t* loop_ends = loop_array.mutable_data();
+  for (const auto& [a, b] : skeleton.loop_edges) {
+    *loop_ends++ = a;
+    *loop_ends++ = b;
+  }
+  out["loop_edges"] = loop_array;
   out["branch_nodes"] = count_branch_nodes(skeleton);
   return out;
 }

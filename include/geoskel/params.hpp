@@ -109,6 +109,11 @@ struct Params {
   /// Each branch replaced by a smoothing spline resampled at this spacing (cloud units; see
   /// smooth_skeleton). 0 keeps one node per section, as the paper does.
   double smooth_spacing = 0.0;
+  /// Keep the loops: where two sections of one level merge again further on (a torus, a
+  /// handle, vessels that rejoin), add a loop edge across the meeting (Skeleton::loop_edges;
+  /// see find_loop_edges) instead of leaving the curves cut open there. false keeps the paper's
+  /// tree.
+  bool keep_loops = false;
   /// Score the fit of the skeleton's tubes to the input points (see fit_score.hpp): per-point
   /// distances in PointLabels::fit_distance, the summary in Result::fit. false skips it.
   bool compute_fit = true;

@@ -12,7 +12,8 @@ namespace geoskel {
 
 /// Reads a point cloud, choosing the format from the file extension (case-insensitive):
 ///   .ply        PLY ascii, binary_little_endian or binary_big_endian; the vertex element's
-///               x, y, z in any numeric type; other properties and elements skipped.
+///               x, y, z in any numeric type; other properties and elements skipped. A body
+///               holding more than the header's counts is refused (kFormat), not cut short.
 ///   .xyz .txt .csv .pts  text, x y z per line separated by spaces, tabs, commas or
 ///               semicolons; blank lines and lines starting with '#' or '//' skipped; an
 ///               optional header row of column names (see ReadOptions::columns).

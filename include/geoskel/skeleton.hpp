@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "geoskel/vec3.hpp"
@@ -20,6 +21,11 @@ struct SkeletonNode {
 /// Invariant: a node's parent has a smaller index than the node, so parents come first.
 struct Skeleton {
   std::vector<SkeletonNode> nodes;
+  /// Extra, non-tree edges between two node indices (smaller first, sorted), each closing one
+  /// independent cycle of the graph: where two sections of one level merge again (a torus, a
+  /// handle, vessels that rejoin). Empty unless Params::keep_loops; the parent links alone
+  /// stay a forest, and every tree algorithm (branches, refine, tubes) ignores these.
+  std::vector<std::pair<std::int32_t, std::int32_t>> loop_edges;
 
   std::size_t size() const { return nodes.size(); }
   bool empty() const { return nodes.empty(); }
@@ -38,5 +44,8 @@ std::size_t count_endpoints(const Skeleton& skeleton);
 
 /// Nodes whose parent is -1.
 std::size_t count_roots(const Skeleton& skeleton);
+
+/// Independent cycles of the graph (parent links plus loop edges): the number of loop edges.
+std::size_t count_loops(const Skeleton& skeleton);
 
 }  // namespace geoskel

@@ -59,7 +59,9 @@ struct LabelledCloud {
 };
 
 /// Reads any cloud read_point_cloud reads; a .ply whose vertex element has distance, level and
-/// node properties also gives its labels. Throws Error like read_point_cloud.
+/// node properties also gives its labels. A non-finite distance reads as -1 (unreachable), a
+/// NaN or negative level or node as -1 (none); a level or node that is fractional or 2^31 or
+/// more is refused (Error kFormat naming the vertex). Throws Error like read_point_cloud.
 LabelledCloud read_labelled_cloud(const std::string& path);
 
 /// What the page shows besides the data.

@@ -63,7 +63,9 @@ void write_branches_json(const Skeleton& skeleton, const std::string& path);
 void write_labels_ply(const PointCloud& cloud, const PointLabels& labels, const std::string& path);
 
 /// Writes `contents` to `path` through a temporary file beside it and a rename.
-/// Refuses (Error kIo) when `path` names an existing directory.
+/// Refuses (Error kIo) when `path` names an existing directory. While a StagedWrites is open
+/// on this thread (staged_writes.hpp), only the temporary file is written; the rename waits
+/// for its commit.
 void write_file_atomically(const std::string& path, const std::string& contents);
 
 }  // namespace geoskel

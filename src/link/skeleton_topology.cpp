@@ -40,4 +40,6 @@ std::size_t count_roots(const Skeleton& skeleton) {
   return count;
 }
 
+std::size_t count_loops(const Skeleton& skeleton) { return skeleton.loop_edges.size(); }
+
 }  // namespace geoskel

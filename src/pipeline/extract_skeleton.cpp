@@ -12,6 +12,7 @@
 #include "detail/median.hpp"
 #include "detail/spatial_order.hpp"
 #include "geoskel/error.hpp"
+#include "geoskel/find_loop_edges.hpp"
 #include "geoskel/geodesic_field.hpp"
 #include "geoskel/level_sets.hpp"
 #include "geoskel/link_sections.hpp"
@@ -379,10 +380,15 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
   const std::vector<std::int32_t> section_node(
       remap.begin(), remap.begin() + static_cast<std::ptrdiff_t>(section_count));
   const std::vector<std::int32_t> component_node = root_per_component(skeleton, components.count());
-  result.labels = in_input_order(
-      detail::label_points(field, components, levels, sections, section_node, component_node),
-      order, input.size());
+  const PointLabels labels =
+      detail::label_points(field, components, levels, sections, section_node, component_node);
   clock.done("labels");
+  // After refine, so that pruning, branch placement and smoothing only ever see a tree.
+  if (params.keep_loops) {
+    skeleton.loop_edges = find_loop_edges(skeleton, graph, labels.node);
+    clock.done("loops");
+  }
+  result.labels = in_input_order(labels, order, input.size());
 
   // The tubes' fit to every input point: the quality figure that needs no ground truth. A
   // skeleton without a single positive radius has no tubes to fit.

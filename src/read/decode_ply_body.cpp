@@ -111,6 +111,7 @@ class BodyDecoder {
         decode_binary_fixed(element, request, sink);
       }
     }
+    check_nothing_after_the_elements();
     return result;
   }
 
@@ -157,6 +158,38 @@ class BodyDecoder {
                       (is_coordinate(name) ? std::string("coordinate") : "'" + name + "'"),
                   path_, line);
     }
+  }
+
+  // A body that holds more than the header declares. Readers differ here: rply (so Open3D) and
+  // plyfile read the declared counts and ignore the rest; MeshLab has been seen to refuse a file
+  // whose lines outnumber them (a trailing newline, even). It is refused here, ascii and binary
+  // alike: data past the counts is nearly always points the header does not count (a count
+  // written before the last rows were, two files run together), and leaving them out without a
+  // word would give the skeleton of part of the object. Whitespace (a final newline, after
+  // binary data too) is not data.
+  void check_nothing_after_the_elements() {
+    std::int64_t line = 0;
+    std::size_t extra_bytes = 0;
+    if (header_.format == PlyFormat::kAscii) {
+      std::string_view text;
+      while (line == 0 && lines_.next(text))
+        if (!trim(text).empty()) line = lines_.line_number();
+      if (line == 0) return;
+    } else {
+      const std::string_view rest = data_.substr(pos_);
+      if (rest.find_first_not_of(" \t\r\n\f\v") == std::string_view::npos) return;
+      extra_bytes = rest.size();
+    }
+    const std::string what = line > 0 ? "data" : std::to_string(extra_bytes) + " bytes";
+    const std::string after =
+        header_.elements.empty()
+            ? "the header, which declares no elements"
+            : "the " +
+                  describe_ply_count(header_.elements.back().count, header_.elements.back().name) +
+                  " the header declares";
+    throw Error(ErrorKind::kFormat,
+                "more " + what + " after " + after + " (a count too small, or trailing data)",
+                path_, line);
   }
 
   // Records without lists have one size: the whole block is bounds-checked once and decoded

@@ -78,7 +78,8 @@ struct PlyRequest {
 /// result[e][i * requests[e].properties.size() + j]. Elements with an empty request are
 /// skipped. Fixed-size binary element counts are checked against the bytes present before
 /// anything is allocated, so a header claiming 10^12 vertices fails at once. Throws
-/// Error(kFormat) on truncated data or a malformed ascii record (with its line number).
+/// Error(kFormat) on truncated data or a malformed ascii record (with its line number), and on
+/// data after the last element (a header count too small); trailing whitespace is accepted.
 std::vector<std::vector<double>> decode_ply_body(std::string_view data, const PlyHeader& header,
                                                  const std::vector<PlyRequest>& requests,
                                                  const std::string& path);

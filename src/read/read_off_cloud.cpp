@@ -4,6 +4,8 @@
 // colours and normals ignored). Faces are not read, but the file must hold as many further
 // lines as the header says, so that a file whose counts lie is refused. Binary OFF and nOFF
 // (any dimension) are refused.
+#include <charconv>
+#include <cmath>
 #include <string>
 
 #include "geoskel/error.hpp"
@@ -60,6 +62,22 @@ std::uint64_t parse_count(std::string_view word, const char* what, const std::st
   return static_cast<std::uint64_t>(value);
 }
 
+// 4OFF's x y z w as the point x/w y/w z/w. A w of 0 is a point at infinity, and a tiny one
+// (1e-310) overflows the division: neither is a point of a cloud.
+void divide_by_w(double* values, const std::string& path, std::int64_t line) {
+  const double w = values[3];
+  if (w == 0.0) throw Error(ErrorKind::kBadGeometry, "vertex at infinity (w = 0)", path, line);
+  for (std::size_t axis = 0; axis < 3; ++axis) values[axis] /= w;
+  if (!std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2])) {
+    char number[32];
+    char* end = std::to_chars(number, number + sizeof number, w).ptr;
+    throw Error(ErrorKind::kBadGeometry,
+                "non-finite coordinate after dividing by w = " +
+                    std::string(number, static_cast<std::size_t>(end - number)),
+                path, line);
+  }
+}
+
 }  // namespace
 
 PointCloud parse_off_cloud(std::string_view data, const std::string& path) {
@@ -107,12 +125,7 @@ PointCloud parse_off_cloud(std::string_view data, const std::string& path) {
           lines.line_number());
     double values[4] = {0, 0, 0, 1};
     parse_vertex_numbers(line, values, width, path, lines.line_number());
-    if (keyword.homogeneous) {
-      if (values[3] == 0.0)
-        throw Error(ErrorKind::kBadGeometry, "vertex at infinity (w = 0)", path,
-                    lines.line_number());
-      for (std::size_t axis = 0; axis < 3; ++axis) values[axis] /= values[3];
-    }
+    if (keyword.homogeneous) divide_by_w(values, path, lines.line_number());
     cloud.points.push_back({values[0], values[1], values[2]});
   }
   for (std::uint64_t i = 0; i < faces; ++i)

@@ -32,6 +32,8 @@ std::string describe_params(const Params& params) {
   field("outlier_ratio", params.outliers.local_ratio);
   field("outlier_global_ratio", params.outliers.global_ratio);
   field("min_component_points", params.min_component_points);
+  // Only when on: files written with the default keep the bytes they always had.
+  if (params.keep_loops) out += " keep_loops=true";
   // No thread count: the output bytes must not depend on it.
   return out;
 }

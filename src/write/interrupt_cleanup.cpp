@@ -1,8 +1,14 @@
 // A fixed table of paths, so that a signal handler can walk it without allocating or locking:
 // a slot is claimed (kFree -> kFilling), its path copied, then published (kReady); the handler
 // only touches kReady slots.
+//
+// A signal during a commit's renames is kept and raised again when the last commit ends. The
+// handler marks the signal taken and then looks for commits; a commit counts itself and then
+// looks for a taken signal: with sequentially consistent atomics at least one of the two sees
+// the other, so a commit either renames everything before the handler removes files, or none.
 #include "geoskel/interrupt_cleanup.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <array>
@@ -24,7 +30,12 @@ struct Slot {
 
 std::array<Slot, kSlots> slots;
 
+std::atomic<int> commits_under_way{0};
+std::atomic<int> kept_signal{0};
+std::atomic<bool> signal_taken{false};
+
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs lock-free atomics");
 
 }  // namespace
 
@@ -49,6 +60,29 @@ void remove_registered_files() noexcept {
   for (Slot& slot : slots) {
     if (slot.state.load(std::memory_order_acquire) == kReady) ::unlink(slot.path);
   }
+}
+
+bool defer_signal_while_committing(int signal_number) noexcept {
+  signal_taken.store(true);
+  if (commits_under_way.load() == 0) return false;
+  int none = 0;
+  kept_signal.compare_exchange_strong(none, signal_number);
+  // The last commit may have ended between the look and the keeping, without seeing the signal:
+  // then it is this handler's to act on now.
+  return commits_under_way.load() != 0;
+}
+
+bool begin_uninterruptible_commit() noexcept {
+  commits_under_way.fetch_add(1);
+  if (!signal_taken.load()) return true;
+  end_uninterruptible_commit();
+  return false;
+}
+
+void end_uninterruptible_commit() noexcept {
+  if (commits_under_way.fetch_sub(1) != 1) return;
+  const int kept = kept_signal.exchange(0);
+  if (kept != 0) ::raise(kept);
 }
 
 }  // namespace geoskel

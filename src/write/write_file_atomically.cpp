@@ -1,5 +1,6 @@
 // Writes a file through a temporary file beside it and a rename, so that readers of `path` see
-// either the old contents or the new ones, never a partial file.
+// either the old contents or the new ones, never a partial file. Under StagedWrites the rename
+// is left to its commit.
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 
 #include "geoskel/error.hpp"
 #include "geoskel/interrupt_cleanup.hpp"
+#include "geoskel/staged_writes.hpp"
 #include "geoskel/write.hpp"
 
 namespace geoskel {
@@ -63,6 +65,17 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   int error = write_all(fd, contents);
   // close() reports deferred write errors (NFS, quotas), so its result counts too.
   if (::close(fd) != 0 && error == 0) error = errno;
+  // Staged (staged_writes.hpp): the rename waits for the commit of the run's every output.
+  if (StagedWrites* staging = StagedWrites::open_on_this_thread(); staging && error == 0) {
+    try {
+      staging->stage(temporary, path, cleanup_slot);
+    } catch (...) {
+      ::unlink(temporary.c_str());
+      unregister_cleanup_file(cleanup_slot);
+      throw;
+    }
+    return;
+  }
   if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
   if (error != 0) ::unlink(temporary.c_str());
   unregister_cleanup_file(cleanup_slot);

@@ -1,5 +1,6 @@
 // Formats a skeleton as geoskel's JSON: {"nodes":[...],"edges":[[parent_id,child_id],...],
 // "params":{...}}, ids from 1 as in SWC, one node or edge per line so that diffs stay readable.
+// A skeleton with loop edges adds "loops":[[id,id],...] and "loop_count" after "edges".
 // "params" records every parameter as used plus the per-component report; it is {} for a bare
 // skeleton.
 #include <cmath>
@@ -65,6 +66,7 @@ void append_params(std::string& out, const Result& report) {
   append_member(out, "outlier_ratio", params.outliers.local_ratio);
   append_member(out, "outlier_global_ratio", params.outliers.global_ratio);
   append_member(out, "min_component_points", params.min_component_points);
+  if (params.keep_loops) out += ",\"keep_loops\":true";  // only when on: default bytes unchanged
   append_member(out, "outliers_left_out", report.outlier_count);
   append_member(out, "component_points_left_out", report.dropped_component_points);
   // The thread count is left out on purpose: the output bytes must not depend on it.
@@ -133,7 +135,22 @@ std::string format_json(const Skeleton& skeleton, const Result* report) {
     append_number(out, i + 1);
     out += ']';
   }
-  out += "],\n\"params\":";
+  out += ']';
+  // Loop edges are not parent links (a reader building the tree from "edges" ignores them),
+  // so they get their own key, present only when there are loops.
+  if (!skeleton.loop_edges.empty()) {
+    out += ",\n\"loops\":[";
+    for (std::size_t k = 0; k < skeleton.loop_edges.size(); ++k) {
+      out += k == 0 ? "\n[" : ",\n[";
+      append_number(out, std::int64_t{skeleton.loop_edges[k].first} + 1);
+      out += ',';
+      append_number(out, std::int64_t{skeleton.loop_edges[k].second} + 1);
+      out += ']';
+    }
+    out += "],\n";
+    append_member(out, "loop_count", skeleton.loop_edges.size(), true);
+  }
+  out += ",\n\"params\":";
   if (report != nullptr)
     append_params(out, *report);
   else

@@ -1,5 +1,6 @@
 // Formats a skeleton as OBJ: "v x y z" per node, then "l parent child" per non-root node
-// (1-based). OBJ has no place for radii; the other formats carry them.
+// (1-based), then one "l a b" per loop edge. OBJ has no place for radii; the other formats
+// carry them.
 #include "geoskel/version.hpp"
 #include "write/format_number.hpp"
 #include "write/skeleton_formats.hpp"
@@ -23,6 +24,13 @@ std::string format_obj(const Skeleton& skeleton, const Result* report) {
     append_number(out, std::int64_t{skeleton.nodes[i].parent} + 1);
     out += ' ';
     append_number(out, i + 1);
+    out += '\n';
+  }
+  for (const auto& [a, b] : skeleton.loop_edges) {
+    out += "l ";
+    append_number(out, std::int64_t{a} + 1);
+    out += ' ';
+    append_number(out, std::int64_t{b} + 1);
     out += '\n';
   }
   return out;

@@ -1,5 +1,6 @@
 // Formats a skeleton as ascii PLY: a vertex element (double x, y, z, radius) and an edge element
-// (int vertex1, vertex2: the 0-based parent and child of every non-root node). Ascii, because
+// (int vertex1, vertex2: the 0-based parent and child of every non-root node, then the two ends
+// of every loop edge). Ascii, because
 // skeletons are small and the file stays readable; the classic type names ("double", "int")
 // because every PLY reader knows them.
 #include "geoskel/version.hpp"
@@ -9,7 +10,7 @@
 namespace geoskel::detail {
 
 std::string format_skeleton_ply(const Skeleton& skeleton, const Result* report) {
-  std::size_t edge_count = 0;
+  std::size_t edge_count = skeleton.loop_edges.size();
   for (const SkeletonNode& node : skeleton.nodes)
     if (node.parent >= 0) ++edge_count;
 
@@ -35,6 +36,12 @@ std::string format_skeleton_ply(const Skeleton& skeleton, const Result* report) 
     append_number(out, skeleton.nodes[i].parent);
     out += ' ';
     append_number(out, i);
+    out += '\n';
+  }
+  for (const auto& [a, b] : skeleton.loop_edges) {
+    append_number(out, a);
+    out += ' ';
+    append_number(out, b);
     out += '\n';
   }
   return out;

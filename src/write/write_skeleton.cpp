@@ -91,6 +91,14 @@ void check_skeleton(const Skeleton& skeleton, const std::string& path) {
                   "skeleton node " + std::to_string(i) + " has a non-finite position or radius",
                   path);
   }
+  for (const auto& [a, b] : skeleton.loop_edges) {
+    const auto count = static_cast<std::int64_t>(skeleton.size());
+    if (a < 0 || b < 0 || a >= count || b >= count || a == b)
+      throw Error(ErrorKind::kBadParams,
+                  "skeleton loop edge " + std::to_string(a) + "-" + std::to_string(b) +
+                      " does not join two distinct nodes",
+                  path);
+  }
 }
 
 }  // namespace detail

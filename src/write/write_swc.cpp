@@ -1,7 +1,8 @@
 // Formats a skeleton as SWC: '#' header lines (tool, version, parameters), then one
 // "id type x y z radius parent" line per node, ids from 1 in node order, parent -1 at a root.
 // The type column is 0 ("undefined" in the SWC standard): the neuron compartment codes (soma,
-// axon, dendrite) do not apply to skeletal curves of arbitrary shapes.
+// axon, dendrite) do not apply to skeletal curves of arbitrary shapes. Loop edges follow as
+// "# loop A B" comment lines (SWC ids), which SWC readers skip.
 #include "geoskel/version.hpp"
 #include "write/format_number.hpp"
 #include "write/skeleton_formats.hpp"
@@ -25,6 +26,15 @@ std::string format_swc(const Skeleton& skeleton, const Result* report) {
     append_number(out, node.radius);
     out += ' ';
     append_number(out, node.parent < 0 ? std::int64_t{-1} : std::int64_t{node.parent} + 1);
+    out += '\n';
+  }
+  // SWC has one parent per node, so a loop edge (a second way between two nodes) can only be
+  // a comment: "# loop A B" with the SWC ids.
+  for (const auto& [a, b] : skeleton.loop_edges) {
+    out += "# loop ";
+    append_number(out, std::int64_t{a} + 1);
+    out += ' ';
+    append_number(out, std::int64_t{b} + 1);
     out += '\n';
   }
   return out;

@@ -4,7 +4,8 @@
 // arrays, which a plain vtkPolyDataReader reads too (it reads only the first SCALARS). Ascii rather
 // than binary: the legacy binary form is big-endian raw data with no compression, skeletons are
 // small, and ascii keeps the bytes readable and diffable. Version 3.0 of the legacy format, the one
-// every VTK (5 to 9) and VMTK reads.
+// every VTK (5 to 9) and VMTK reads. Each loop edge is one more two-point line after the
+// branches, with branch id, parent and order -1.
 #include "geoskel/branches.hpp"
 #include "geoskel/version.hpp"
 #include "write/format_number.hpp"
@@ -57,10 +58,12 @@ std::string format_vtk_legacy(const Skeleton& skeleton, const Result* /*report*/
     append_point(out, node.position);
     out += '\n';
   }
-  std::size_t line_size = 0;
+  const std::size_t loop_count = skeleton.loop_edges.size();
+  const std::size_t cell_count = branches.size() + loop_count;
+  std::size_t line_size = 3 * loop_count;
   for (const Branch& branch : branches) line_size += branch.nodes.size() + 1;
   out += "LINES ";
-  append_number(out, branches.size());
+  append_number(out, cell_count);
   out += ' ';
   append_number(out, line_size);
   out += '\n';
@@ -72,6 +75,13 @@ std::string format_vtk_legacy(const Skeleton& skeleton, const Result* /*report*/
     }
     out += '\n';
   }
+  for (const auto& [a, b] : skeleton.loop_edges) {
+    out += "2 ";
+    append_number(out, a);
+    out += ' ';
+    append_number(out, b);
+    out += '\n';
+  }
   out += "POINT_DATA ";
   append_number(out, skeleton.size());
   out += '\n';
@@ -80,17 +90,21 @@ std::string format_vtk_legacy(const Skeleton& skeleton, const Result* /*report*/
   out += "FIELD FieldData 1\n";
   append_field_array<std::int64_t>(out, "component", "int", skeleton.size(),
                                    [&](std::size_t i) { return skeleton.nodes[i].component; });
-  if (branches.empty()) return out;
+  if (cell_count == 0) return out;
   out += "CELL_DATA ";
-  append_number(out, branches.size());
+  append_number(out, cell_count);
   out += '\n';
-  append_scalars<std::int64_t>(out, "branch_id", "int", branches.size(),
-                               [](std::size_t b) { return b; });
+  const std::size_t branch_count = branches.size();
+  append_scalars<std::int64_t>(out, "branch_id", "int", cell_count, [&](std::size_t b) {
+    return b < branch_count ? static_cast<std::int64_t>(b) : -1;
+  });
   out += "FIELD FieldData 2\n";
-  append_field_array<std::int64_t>(out, "parent_branch", "int", branches.size(),
-                                   [&](std::size_t b) { return branches[b].parent; });
-  append_field_array<std::int64_t>(out, "branch_order", "int", branches.size(),
-                                   [&](std::size_t b) { return branches[b].order; });
+  append_field_array<std::int64_t>(out, "parent_branch", "int", cell_count, [&](std::size_t b) {
+    return b < branch_count ? static_cast<std::int64_t>(branches[b].parent) : -1;
+  });
+  append_field_array<std::int64_t>(out, "branch_order", "int", cell_count, [&](std::size_t b) {
+    return b < branch_count ? static_cast<std::int64_t>(branches[b].order) : -1;
+  });
   return out;
 }
 

@@ -167,6 +167,12 @@ std::vector<BadInput> bad_inputs() {
        },
        "ends after 0 of 1 face"},
       {"short_ascii_row.ply", [] { return ply_header("ascii", "3") + "1 2 3\n4 5\n"; }, "line"},
+      // PLY: a body holding more than the header declares (the extra points would be lost)
+      {"more_ascii_rows_than_declared.ply", [] { return ply_header("ascii", "3") + kRingXyz; },
+       "line 11: more data after the 3 vertices the header declares"},
+      {"more_binary_records_than_declared.ply",
+       [] { return ply_header("binary_little_endian", "3") + binary_floats(8); },
+       "more 60 bytes after the 3 vertices the header declares"},
       // PLY: bad fields and values
       {"non_numeric_field.ply", [] { return ply_header("ascii", "3") + "1 2 3\n4 abc 6\n7 8 9\n"; },
        "abc"},
@@ -259,6 +265,10 @@ std::vector<BadInput> bad_inputs() {
       {"truncated.off", [] { return "OFF\n20 0 0\n" + kRingXyz; }, "20"},
       {"negative_count.off", [] { return "OFF\n-3 0 0\n" + kRingXyz; }, "count"},
       {"missing_counts.off", [] { return std::string("OFF\n"); }, "count"},
+      {"tiny_w.off", [] { return std::string("4OFF\n3 0 0\n0 0 0 1\n1 2 3 1e-310\n0 1 0 1\n"); },
+       "line 4: non-finite coordinate after dividing by w = 1e-310"},
+      {"zero_w.off", [] { return std::string("4OFF\n3 0 0\n0 0 0 1\n1 2 3 0\n0 1 0 1\n"); },
+       "line 4: vertex at infinity (w = 0)"},
       {"max_triangles.stl", [] { return stl_binary(4294967295u, 2); }, "4294967295"},
       {"truncated_binary.stl", [] { return stl_binary(10, 3) + "\1\2\3"; }, "bytes"},
       {"truncated_ascii.stl",

@@ -94,6 +94,21 @@ TEST(ReadOffCloud, WrongMagicAndUnsupportedVariants) {
                "non-finite coordinate", 3);
 }
 
+TEST(ReadOffCloud, HomogeneousCoordinatesMustDivideToFinitePoints) {
+  // w = 1e-310 (subnormal, yet not 0): 1 / w overflows to inf, which must not pass as a point.
+  expect_error("4OFF\n3 0 0\n0 0 0 1\n1 2 3 1e-310\n0 1 0 1\n", CloudFormat::kOff,
+               ErrorKind::kBadGeometry, "non-finite coordinate after dividing by w = 1e-310", 4);
+  expect_error("4OFF\n3 0 0\n0 0 0 1\n1e300 0 0 -1e-300\n0 1 0 1\n", CloudFormat::kOff,
+               ErrorKind::kBadGeometry, "non-finite coordinate after dividing by w = -1e-300", 4);
+  expect_error("4OFF\n3 0 0\n0 0 0 1\n0 1 0 1\n1 1 1 0\n", CloudFormat::kOff,
+               ErrorKind::kBadGeometry, "vertex at infinity (w = 0)", 5);
+  // A small w whose quotients are finite is an ordinary point.
+  const PointCloud cloud = parse("4OFF\n1 0 0\n1e-300 2e-300 0 1e-300\n", CloudFormat::kOff);
+  ASSERT_EQ(cloud.size(), 1u);
+  EXPECT_DOUBLE_EQ(cloud.points[0].x, 1.0);
+  EXPECT_DOUBLE_EQ(cloud.points[0].y, 2.0);
+}
+
 // Two triangles of a square sharing an edge: six corners, four distinct positions.
 const std::vector<Vec3> kSquare = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
 

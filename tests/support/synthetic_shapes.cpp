@@ -309,6 +309,30 @@ Centerline half_torus(double major_radius, double tube_radius) {
   return bent_tube(major_radius, tube_radius, pi);
 }
 
+Centerline torus(double major_radius, double tube_radius) {
+  return bent_tube(major_radius, tube_radius, 2.0 * pi);
+}
+
+Centerline eye(double stem_length, double loop_width, double loop_length, double radius) {
+  require_positive(stem_length, "stem_length");
+  require_positive(loop_width, "loop_width");
+  require_positive(loop_length, "loop_length");
+  require_positive(radius, "radius");
+  Centerline c;
+  const Vec3 fork{0, 0, stem_length};
+  const Vec3 meeting{0, 0, stem_length + loop_length};
+  const auto arm = [=](double side) -> CurveFunction {
+    return [=](double u) {
+      return Vec3{side * 0.5 * loop_width * std::sin(pi * u), 0, stem_length + loop_length * u};
+    };
+  };
+  const int split = append_curve(c, -1, straight({0, 0, 0}, fork), constant(radius));
+  const int join = append_curve(c, split, arm(1.0), constant(radius));
+  append_curve(c, join, straight(meeting, meeting + Vec3{0, 0, stem_length}), constant(radius));
+  append_curve(c, split, arm(-1.0), constant(radius));
+  return c;
+}
+
 Centerline helix(double helix_radius, double pitch, double turns, double tube_radius) {
   require_positive(helix_radius, "helix_radius");
   require_positive(pitch, "pitch");

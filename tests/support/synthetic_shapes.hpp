@@ -100,6 +100,19 @@ Centerline bent_tube(double major_radius, double tube_radius, double angle);
 /// bent_tube with angle pi.
 Centerline half_torus(double major_radius, double tube_radius);
 
+/// A full torus: bent_tube with angle 2 pi, so the last vertex repeats the first. The
+/// centerline is a tree, cut open at angle 0 (truth counts say 2 ends); sample it with
+/// cap_tips = false, and the two cut ends meet in one closed ring surface.
+Centerline torus(double major_radius, double tube_radius);
+
+/// A tube that splits in two and rejoins (an eye, a handle, vessels that merge again): a stem
+/// along +z from the origin (stem_length) to a fork, two arms in the xz plane that bulge out to
+/// x = +-loop_width / 2 (x = +-w/2 sin(pi u)) and meet again loop_length above the fork, and a
+/// second stem (stem_length) on from there. The centerline is a tree: the -x arm ends at the
+/// meeting point, where the +x arm goes on into the second stem. Sample it with cap_tips =
+/// false (open stem ends) so that the end of the -x arm gets no cap inside the junction.
+Centerline eye(double stem_length, double loop_width, double loop_length, double radius);
+
 /// A helix around +z starting at (helix_radius, 0, 0): `turns` turns of height `pitch` each.
 /// Keep pitch > 2 x tube_radius or the coils touch. Truth: 0 branch nodes, 2 ends.
 Centerline helix(double helix_radius, double pitch, double turns, double tube_radius);
