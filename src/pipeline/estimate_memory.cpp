@@ -10,8 +10,8 @@ namespace {
 
 // From peak RSS at 100k and 1M points for n = 10 and 24 (see the header), rounded up.
 constexpr std::uint64_t kBaselineBytes = std::uint64_t{32} << 20;
-constexpr std::uint64_t kBytesPerPoint = 130;
-constexpr std::uint64_t kBytesPerPointAndNeighbor = 22;
+constexpr std::uint64_t kBytesPerPoint = 140;
+constexpr std::uint64_t kBytesPerPointAndNeighbor = 25;
 
 }  // namespace
 

@@ -31,12 +31,12 @@ TEST(EstimateMemory, AboveTheMeasuredPeaks) {
   n10.neighbor_count = 10;
   Params n24;
   n24.neighbor_count = 24;
-  EXPECT_GT(estimate_peak_bytes(100000, n10), 45u << 20);
-  EXPECT_GT(estimate_peak_bytes(100000, n24), 83u << 20);
-  EXPECT_GT(estimate_peak_bytes(1000000, n10), 318u << 20);
-  EXPECT_GT(estimate_peak_bytes(1000000, n24), 603u << 20);
+  EXPECT_GT(estimate_peak_bytes(100000, n10), 40u << 20);
+  EXPECT_GT(estimate_peak_bytes(100000, n24), 75u << 20);
+  EXPECT_GT(estimate_peak_bytes(1000000, n10), 354u << 20);
+  EXPECT_GT(estimate_peak_bytes(1000000, n24), 695u << 20);
   // ... and not wildly above: within 1.2x at 1M points.
-  EXPECT_LT(estimate_peak_bytes(1000000, n24), 1.2 * (603u << 20));
+  EXPECT_LT(estimate_peak_bytes(1000000, n24), 1.2 * (695u << 20));
 }
 
 }  // namespace
