@@ -1,4 +1,4 @@
-// quality_benchmark [--quick] [--default-only] [--markdown FILE] [DATA_FOLDER]
+// quality_benchmark [--quick] [--default-only] [--only TEXT] [--markdown FILE] [DATA_FOLDER]
 //
 // Skeleton quality of geoskel's default against the paper's method: the seeded synthetic suite
 // (shape families x scan conditions) scored against the true centerlines, a summary against
@@ -27,6 +27,7 @@ using namespace geoskel::bench;
 struct Options {
   bool quick = false;
   bool default_only = false;  // skip the paper's configuration (half the time)
+  std::string only;           // run only the synthetic cases whose "shape / condition" has it
   std::string markdown;
   std::string data = GEOSKEL_SHARED_DATA_DIR;
 };
@@ -38,6 +39,8 @@ bool parse(int argc, char** argv, Options& options) {
       options.quick = true;
     } else if (arg == "--default-only") {
       options.default_only = true;
+    } else if (arg == "--only" && i + 1 < argc) {
+      options.only = argv[++i];
     } else if (arg == "--markdown" && i + 1 < argc) {
       options.markdown = argv[++i];
     } else if (!arg.empty() && arg[0] != '-') {
@@ -50,8 +53,8 @@ bool parse(int argc, char** argv, Options& options) {
 }
 
 /// Every case of the suite under every configuration; progress on stderr.
-std::vector<std::vector<CaseScore>> run_suite(const std::vector<Configuration>& configs,
-                                              bool quick) {
+std::vector<std::vector<CaseScore>> run_suite(const std::vector<Configuration>& configs, bool quick,
+                                              const std::string& only) {
   std::vector<std::vector<CaseScore>> scores(configs.size());
   const auto shapes = suite_shapes(quick);
   const auto conditions = suite_conditions(quick);
@@ -59,7 +62,10 @@ std::vector<std::vector<CaseScore>> run_suite(const std::vector<Configuration>& 
   std::uint64_t seed = 1000;
   for (const auto& shape : shapes) {
     for (const auto& condition : conditions) {
-      const SyntheticCase c = make_case(shape, condition, quick, ++seed);
+      ++seed;  // before the filter, so that a case has the same seed in every run
+      if (!only.empty() && (shape.name + " / " + condition).find(only) == std::string::npos)
+        continue;
+      const SyntheticCase c = make_case(shape, condition, quick, seed);
       const geoskel::Skeleton truth = geoskel::test::to_skeleton(c.truth);
       std::fprintf(stderr, "[%zu/%zu] %s / %s:", static_cast<std::size_t>(seed - 1000), total,
                    c.shape.c_str(), c.condition.c_str());
@@ -107,8 +113,8 @@ std::vector<geoskel::bench::SuiteShape> branching_shapes(bool quick) {
 int main(int argc, char** argv) {
   Options options;
   if (!parse(argc, argv, options)) {
-    std::cerr << "usage: quality_benchmark [--quick] [--default-only] [--markdown FILE] "
-                 "[DATA_FOLDER]\n";
+    std::cerr << "usage: quality_benchmark [--quick] [--default-only] [--only TEXT] "
+                 "[--markdown FILE] [DATA_FOLDER]\n";
     return 2;
   }
   auto configs = configurations();
@@ -116,7 +122,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (const auto& c : configs) names.push_back(c.name);
 
-  const auto scores = run_suite(configs, options.quick);
+  const auto scores = run_suite(configs, options.quick, options.only);
   std::vector<TextTable> tables;
   tables.push_back(summary_table(names, scores));
   tables.push_back(

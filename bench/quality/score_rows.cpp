@@ -162,13 +162,17 @@ void note_worst(const std::string& name, const std::vector<CaseScore>& cases, Te
       cases, [](const CaseScore& c) { return c.score.radius_error; }, is_clean, true);
   std::size_t failed = 0;
   for (const auto& c : cases) failed += c.error.empty() ? 0 : 1;
-  table.notes.push_back(name + ": worst mean " + in_r(worst_mean.value) + " r (" +
-                        worst_mean.where + "); lowest coverage " + pct(worst_cover.value) + " % (" +
-                        worst_cover.where + "); most spurious " + pct(worst_spur.value) + " % (" +
-                        worst_spur.where + "); worst branch error " + in_r(worst_branch.value) +
-                        " r (" + worst_branch.where + "); worst clean radius error " +
-                        pct(worst_radius.value) + " % (" + worst_radius.where +
-                        "); extraction errors: " + std::to_string(failed) + ".");
+  // A filtered run (--only) may hold no case of a kind: say so instead of printing -inf.
+  auto described = [](const Extreme& e, const std::string& value, const char* unit) {
+    return e.where.empty() ? std::string("n/a") : value + unit + " (" + e.where + ")";
+  };
+  table.notes.push_back(
+      name + ": worst mean " + described(worst_mean, in_r(worst_mean.value), " r") +
+      "; lowest coverage " + described(worst_cover, pct(worst_cover.value), " %") +
+      "; most spurious " + described(worst_spur, pct(worst_spur.value), " %") +
+      "; worst branch error " + described(worst_branch, in_r(worst_branch.value), " r") +
+      "; worst clean radius error " + described(worst_radius, pct(worst_radius.value), " %") +
+      "; extraction errors: " + std::to_string(failed) + ".");
 }
 
 }  // namespace
