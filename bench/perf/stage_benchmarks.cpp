@@ -253,6 +253,19 @@ void BM_Refine(benchmark::State& state) {
   state.counters["nodes_in"] = static_cast<double>(p.linked.size());
 }
 
+/// The fit score's per-point distances from the input to the extracted skeleton's tubes, with
+/// the points' nodes as the search's starting hint, as the pipeline runs it.
+void BM_FitDistances(benchmark::State& state) {
+  const Pipeline& p = setup(state);
+  for (auto _ : state) {
+    const std::vector<double> distances =
+        geoskel::fit_distances(p.input, p.result.skeleton, p.result.labels.node);
+    benchmark::DoNotOptimize(distances.data());
+  }
+  count_points(state, p.input.size());
+  state.counters["nodes"] = static_cast<double>(p.result.skeleton.size());
+}
+
 void BM_WriteSwc(benchmark::State& state) {
   const Pipeline& p = setup(state);
   const TempFile file("out.swc");
@@ -303,6 +316,7 @@ void register_all() {
       {"SplitSectionsBand", BM_SplitSectionsBand},
       {"LinkSections", BM_LinkSections},
       {"Refine", BM_Refine},
+      {"FitDistances", BM_FitDistances},
       {"WriteSwc", BM_WriteSwc},
       {"ExtractSkeleton", BM_ExtractSkeleton},
   };

@@ -23,6 +23,7 @@
 // depend on the thread count.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -47,6 +48,12 @@ struct FitScore {
 /// has a non-finite position or no node with a usable radius. Points with a non-finite
 /// coordinate get NaN.
 std::vector<double> fit_distances(const PointCloud& cloud, const Skeleton& skeleton);
+
+/// The same distances, found faster with a node near each point (PointLabels::node: the node
+/// a point's section became), or -1 where none is known: the search starts from the tube
+/// pieces at that node. The hint changes the speed only, not the result.
+std::vector<double> fit_distances(const PointCloud& cloud, const Skeleton& skeleton,
+                                  std::span<const std::int32_t> near_node);
 
 /// Median, 95th percentile and share beyond `far_threshold_r` of |distances| (NaN entries are
 /// skipped). With no finite entry, median and p95 are NaN and far_share 0.

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "geoskel/vec3.hpp"
@@ -46,7 +47,11 @@ class BoxGrid {
 
   /// The owner minimizing distance_to(owner, p), with that distance; {npos, +inf} when the
   /// grid is empty. distance_to must be a true Euclidean distance from p to a set contained in
-  /// the union of the owner's boxes, or the early stop is wrong.
+  /// the union of the owner's boxes, or the early stop is wrong. It may also take a third
+  /// argument, the best distance the search holds, and answer any value that is no larger than
+  /// the owner's distance and that some owner achieves: the caller may then skip the owners a
+  /// cheap bound proves farther than its own best and keep the record of which owner that is
+  /// (the owner returned here is only the one whose call answered the minimum).
   template <class DistanceTo>
   std::pair<std::uint32_t, double> nearest(Vec3 p, DistanceTo&& distance_to) const;
 
@@ -88,6 +93,13 @@ std::pair<std::uint32_t, double> BoxGrid::nearest(Vec3 p, DistanceTo&& distance_
   std::uint32_t best = npos;
   double best_distance = std::numeric_limits<double>::infinity();
   if (owners_.empty() || !is_finite(p)) return {best, best_distance};
+  const auto distance_of = [&](std::uint32_t owner) {
+    if constexpr (std::is_invocable_v<DistanceTo&, std::uint32_t, Vec3, double>) {
+      return distance_to(owner, p, best_distance);
+    } else {
+      return distance_to(owner, p);
+    }
+  };
   const auto center = cell_of(p);
   // Shells closer than the grid itself are empty: start at the Chebyshev distance to it.
   long first = 0;
@@ -104,7 +116,7 @@ std::pair<std::uint32_t, double> BoxGrid::nearest(Vec3 p, DistanceTo&& distance_
   std::size_t budget = 4 * static_cast<std::size_t>(owner_count_) + 64;
   auto scan_all = [&] {
     for (std::uint32_t owner = 0; owner < owner_count_; ++owner) {
-      const double d = distance_to(owner, p);
+      const double d = distance_of(owner);
       if (d < best_distance || (d == best_distance && owner < best)) {
         best_distance = d;
         best = owner;
@@ -128,7 +140,7 @@ std::pair<std::uint32_t, double> BoxGrid::nearest(Vec3 p, DistanceTo&& distance_
           if (x < x0) continue;
           if (budget-- == 0) return scan_all();
           for (const std::uint32_t owner : cell(x, y, z)) {
-            const double d = distance_to(owner, p);
+            const double d = distance_of(owner);
             if (d < best_distance || (d == best_distance && owner < best)) {
               best_distance = d;
               best = owner;

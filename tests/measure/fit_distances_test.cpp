@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <span>
 
 #include "geoskel/error.hpp"
 #include "geoskel/evaluate.hpp"
@@ -145,6 +148,63 @@ TEST(FitDistances, SameResultOnAnyThreadCount) {
   const std::vector<double> many = fit_distances(cloud, skeleton);
   omp_set_num_threads(saved);
   EXPECT_EQ(one, many);
+}
+
+/// min over every frustum of d - r(t), divided by that frustum's r(t): the definition, by brute
+/// force.
+std::vector<double> brute_force_fit(const PointCloud& cloud, const Skeleton& skeleton) {
+  std::vector<double> out;
+  for (const Vec3 p : cloud.points) {
+    double best = std::numeric_limits<double>::infinity();
+    double best_radius = 1.0;
+    for (const SkeletonNode& node : skeleton.nodes) {
+      if (node.parent < 0) continue;
+      const SkeletonNode& parent = skeleton.nodes[static_cast<std::size_t>(node.parent)];
+      const Vec3 axis = node.position - parent.position;
+      const double t = std::clamp(dot(p - parent.position, axis) / dot(axis, axis), 0.0, 1.0);
+      const double radius = parent.radius + (node.radius - parent.radius) * t;
+      const double d = distance(p, parent.position + axis * t) - radius;
+      if (d < best) {
+        best = d;
+        best_radius = radius;
+      }
+    }
+    out.push_back(best / best_radius);
+  }
+  return out;
+}
+
+TEST(FitDistances, PrunedSearchMatchesBruteForceWithAndWithoutHint) {
+  // An extracted skeleton (noisy node positions and radii, thousands of short segments in
+  // chains and branch nodes) and points on, inside, beside and far from its tubes.
+  const test::Centerline truth = test::random_tree({});
+  const PointCloud cloud = sampled(truth, 30000, 0.05);
+  const Result result = extract_skeleton(cloud, Params{});
+  ASSERT_GT(result.skeleton.size(), 100u);
+  PointCloud queries = cloud;
+  std::vector<std::int32_t> hint = result.labels.node;
+  for (std::size_t i = 0; i < cloud.size(); i += 7) {
+    const Vec3 p = cloud.points[i];
+    queries.points.push_back(p * 1.1 + Vec3{0.3, -0.2, 0.5});
+    queries.points.push_back(p * 3.0);
+    hint.push_back(hint[i]);  // a misleading hint must not change the answer
+    hint.push_back(-1);
+  }
+  const std::vector<double> expected = brute_force_fit(queries, result.skeleton);
+  const std::vector<double> plain = fit_distances(queries, result.skeleton);
+  const std::vector<double> hinted = fit_distances(queries, result.skeleton, hint);
+  ASSERT_EQ(plain.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ASSERT_NEAR(plain[i], expected[i], 1e-9 * std::max(1.0, std::abs(expected[i]))) << i;
+    ASSERT_EQ(hinted[i], plain[i]) << i;
+  }
+  EXPECT_EQ(result.labels.fit_distance, fit_distances(cloud, result.skeleton, result.labels.node));
+  try {
+    fit_distances(queries, result.skeleton, std::span<const std::int32_t>(hint).first(3));
+    ADD_FAILURE() << "a hint of the wrong length was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kBadParams);
+  }
 }
 
 TEST(FitDistances, LoneNodesAreBallsAndBadInputIsRefused) {
