@@ -20,6 +20,7 @@
 #include "geoskel/error.hpp"
 #include "geoskel/extract_skeleton.hpp"
 #include "geoskel/header_point_count.hpp"
+#include "geoskel/presets.hpp"
 #include "geoskel/read.hpp"
 #include "geoskel/staged_writes.hpp"
 #include "geoskel/write.hpp"
@@ -296,9 +297,28 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
   cmd->add_flag("--keep-loops", p.keep_loops,
                 "Where branches merge again (a torus, vessels that rejoin), add a loop edge "
                 "instead of cutting the curve open; the summary counts the loops");
-  cmd->add_flag("--paper", options.paper,
-                "The method as published: --sections paper, --min-neighbors 5, no spur "
-                "pruning, no cap trimming, no branch placement (for comparison)");
+  auto* paper = cmd->add_flag("--paper", options.paper,
+                              "The method as published: --sections paper, --min-neighbors 5, no "
+                              "spur pruning, no cap trimming, no branch placement (for "
+                              "comparison)");
+  // Applied while the command line is parsed, before the other options are stored: whatever
+  // the user gives explicitly, in any position, overrides what the preset chose.
+  std::string preset_help = "Settings for a kind of data, before the other options:";
+  for (const std::string& name : preset_names()) {
+    preset_help += " " + name + " = " + describe_preset(parse_preset(name)) + ";";
+  }
+  preset_help.back() = '.';
+  cmd->add_option_function<std::string>(
+         "--preset",
+         [&options](const std::string& name) {
+           apply_preset(options.params, parse_preset(name));
+           options.source = to_string(options.params.source);
+           options.sections = to_string(options.params.section_rule);
+         },
+         preset_help)
+      ->check(CLI::IsMember(preset_names()))
+      ->trigger_on_parse()
+      ->excludes(paper);
   cmd->add_option("--outlier-ratio", p.outliers.local_ratio,
                   "Drop points whose k-th neighbour is this many times farther than their "
                   "neighbours'; 0 keeps every point")

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geoskel/params.hpp"
+#include "geoskel/presets.hpp"
 
 namespace py = pybind11;
 
@@ -181,12 +182,20 @@ const Keyword* find_keyword(const std::string& name) {
 
 Params params_from_keywords(const py::kwargs& given) {
   Params params;
+  if (given.contains("paper") && given.contains("preset")) {
+    throw py::value_error("extract(): paper and preset exclude each other");
+  }
   if (given.contains("paper")) {
     if (cast_value<bool>(given["paper"], "paper")) apply_paper_method(params);
   }
+  if (given.contains("preset")) {
+    const py::handle preset = given["preset"];
+    if (!py::isinstance<py::str>(preset)) wrong_type("preset", "a str", preset);
+    apply_preset(params, parse_preset(preset.cast<std::string>()));
+  }
   for (const auto& [key, value] : given) {
     const std::string name = py::str(key);
-    if (name == "paper") continue;
+    if (name == "paper" || name == "preset") continue;
     const Keyword* keyword = find_keyword(name);
     if (keyword == nullptr) {
       throw py::type_error("extract() got an unexpected keyword argument '" + name + "'");
@@ -218,6 +227,9 @@ std::string describe_keywords() {
     out += "\n";
   }
   out += "    paper (bool, default False): the method as published (applied before the others)\n";
+  out +=
+      "    preset (str, default None): 'tree', 'vessel' or 'scan' (presets.hpp; applied before "
+      "the others)\n";
   return out;
 }
 

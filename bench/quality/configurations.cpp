@@ -4,6 +4,7 @@
 
 #include "geoskel/error.hpp"
 #include "geoskel/extract_skeleton.hpp"
+#include "geoskel/presets.hpp"
 
 namespace geoskel::bench {
 
@@ -11,6 +12,16 @@ std::vector<Configuration> configurations() {
   Params paper;
   apply_paper_method(paper);
   return {{"default", Params{}}, {"paper", paper}};
+}
+
+std::vector<Configuration> preset_configurations() {
+  std::vector<Configuration> out;
+  for (const std::string& name : preset_names()) {
+    Params params;
+    apply_preset(params, parse_preset(name));
+    out.push_back({"preset " + name, params});
+  }
+  return out;
 }
 
 TimedSkeleton extract_timed(const PointCloud& cloud, const Params& params) {

@@ -18,6 +18,8 @@ struct Configuration {
 
 /// "default" (Params{}) and "paper" (apply_paper_method on Params{}), in that order.
 std::vector<Configuration> configurations();
+/// "preset tree", "preset vessel", "preset scan": each apply_preset on Params{}.
+std::vector<Configuration> preset_configurations();
 
 /// A skeleton with its wall time; error holds the library's message when it threw (the
 /// skeleton is then empty and scores as infinitely far).

@@ -1,6 +1,8 @@
-// quality_benchmark [--quick] [--default-only] [--only TEXT] [--markdown FILE] [DATA_FOLDER]
+// quality_benchmark [--quick] [--default-only] [--presets] [--only TEXT] [--real-only]
+//                   [--markdown FILE] [DATA_FOLDER]
 //
-// Skeleton quality of geoskel's default against the paper's method: the seeded synthetic suite
+// Skeleton quality of geoskel's default against the paper's method (and, with --presets, the
+// three presets of presets.hpp): the seeded synthetic suite
 // (shape families x scan conditions) scored against the true centerlines, a summary against
 // the targets of the quality issue, source invariance, and the real scans of DATA_FOLDER
 // (default ../shared/data; skipped with a message where absent). Prints facts; the exit status
@@ -27,6 +29,8 @@ using namespace geoskel::bench;
 struct Options {
   bool quick = false;
   bool default_only = false;  // skip the paper's configuration (half the time)
+  bool presets = false;       // add the presets' configurations
+  bool real_only = false;     // skip the synthetic suite and the source invariance
   std::string only;           // run only the synthetic cases whose "shape / condition" has it
   std::string markdown;
   std::string data = GEOSKEL_SHARED_DATA_DIR;
@@ -39,6 +43,10 @@ bool parse(int argc, char** argv, Options& options) {
       options.quick = true;
     } else if (arg == "--default-only") {
       options.default_only = true;
+    } else if (arg == "--presets") {
+      options.presets = true;
+    } else if (arg == "--real-only") {
+      options.real_only = true;
     } else if (arg == "--only" && i + 1 < argc) {
       options.only = argv[++i];
     } else if (arg == "--markdown" && i + 1 < argc) {
@@ -113,22 +121,27 @@ std::vector<geoskel::bench::SuiteShape> branching_shapes(bool quick) {
 int main(int argc, char** argv) {
   Options options;
   if (!parse(argc, argv, options)) {
-    std::cerr << "usage: quality_benchmark [--quick] [--default-only] [--only TEXT] "
-                 "[--markdown FILE] [DATA_FOLDER]\n";
+    std::cerr << "usage: quality_benchmark [--quick] [--default-only] [--presets] [--only TEXT] "
+                 "[--real-only] [--markdown FILE] [DATA_FOLDER]\n";
     return 2;
   }
   auto configs = configurations();
   if (options.default_only) configs.resize(1);
+  if (options.presets) {
+    for (auto& preset : preset_configurations()) configs.push_back(std::move(preset));
+  }
   std::vector<std::string> names;
   for (const auto& c : configs) names.push_back(c.name);
 
-  const auto scores = run_suite(configs, options.quick, options.only);
   std::vector<TextTable> tables;
-  tables.push_back(summary_table(names, scores));
-  tables.push_back(
-      source_invariance_table(branching_shapes(options.quick), configs, options.quick));
-  for (std::size_t k = 0; k < configs.size(); ++k) {
-    tables.push_back(case_table(names[k], scores[k]));
+  if (!options.real_only) {
+    const auto scores = run_suite(configs, options.quick, options.only);
+    tables.push_back(summary_table(names, scores));
+    tables.push_back(
+        source_invariance_table(branching_shapes(options.quick), configs, options.quick));
+    for (std::size_t k = 0; k < configs.size(); ++k) {
+      tables.push_back(case_table(names[k], scores[k]));
+    }
   }
   for (auto& table : real_data_tables(options.data, configs, options.quick)) {
     tables.push_back(std::move(table));

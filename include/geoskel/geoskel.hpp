@@ -6,6 +6,7 @@
 #include "geoskel/vec3.hpp"
 #include "geoskel/point_cloud.hpp"
 #include "geoskel/params.hpp"
+#include "geoskel/presets.hpp"
 #include "geoskel/skeleton.hpp"
 #include "geoskel/result.hpp"
 #include "geoskel/read.hpp"

@@ -81,6 +81,20 @@ def test_paper_keyword_applies_the_method_as_published(cylinder):
     assert len(paper) > 5 * len(geoskel.extract(cylinder))  # the literal rule shatters rings
 
 
+def test_preset_keyword_applies_first_and_keywords_win(cylinder):
+    params = geoskel.extract(cylinder, preset="tree").params
+    assert params["source"] == "lowest-z" and params["max_edge_ratio"] == 1.5
+    params = geoskel.extract(cylinder, preset="scan", min_neighbor_count=11).params
+    assert params["min_neighbor_count"] == 11
+    assert geoskel.extract(cylinder, preset="vessel").params["keep_loops"] is True
+    with pytest.raises(geoskel.Error, match="expected tree, vessel or scan"):
+        geoskel.extract(cylinder, preset="forest")
+    with pytest.raises(TypeError):
+        geoskel.extract(cylinder, preset=3)
+    with pytest.raises(ValueError, match="exclude each other"):
+        geoskel.extract(cylinder, preset="tree", paper=True)
+
+
 def test_two_clouds_give_two_trees(cylinder):
     both = np.vstack([cylinder, cylinder + [50.0, 0.0, 0.0]])
     result = geoskel.extract(both)
