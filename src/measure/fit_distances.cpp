@@ -55,10 +55,11 @@ Model model_segments(const Skeleton& skeleton, const std::vector<double>& radii)
 /// Consecutive segments of one chain of the skeleton (a path through nodes with one child),
 /// and a capsule around their chord that holds all their balls: no point of the span is nearer
 /// to p than distance(p, chord) - reach. Levels grow finer with the point count (the nodes per
-/// radius of length grow with its square root), so a grid cell lists ever more segments. Two
-/// levels of spans keep the work per point nearly flat: the grid lists runs of groups, a run
-/// is tested by its capsule, then its groups by theirs, and only a group that could beat the
-/// best so far has its segments evaluated.
+/// radius of length grow with its square root), so a grid cell lists ever more segments. With
+/// two levels of spans the grid lists runs of groups, a run is tested by its capsule, then its
+/// groups by theirs, and only a group that could beat the best so far has its segments
+/// evaluated: on the benchmark tree about 13 capsule tests and 3 groups opened per point at
+/// both 1M and 3M points (the segments evaluated were about 70 per point at 1M and growing).
 struct ChainSpan {
   std::uint32_t first = 0;  // a group: into GroupedModel::order; a run: into groups
   std::uint32_t end = 0;
