@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "evaluate/segment_index.hpp"
 #include "evaluate_real_case.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/read.hpp"
@@ -15,14 +16,6 @@ namespace geoskel::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-double segment_distance(Vec3 a, Vec3 b, Vec3 p) {
-  const Vec3 axis = b - a;
-  const double length_squared = dot(axis, axis);
-  const double t =
-      length_squared > 0.0 ? std::clamp(dot(p - a, axis) / length_squared, 0.0, 1.0) : 0.0;
-  return distance(p, a + axis * t);
-}
 
 /// Median distance of the points to the reference's edges (brute force: a few thousand of
 /// each): the typical radius of a tube scan around a radius-less reference.
@@ -33,9 +26,9 @@ double median_distance(const PointCloud& cloud, const Skeleton& reference) {
     double best = std::numeric_limits<double>::infinity();
     for (const auto& node : reference.nodes) {
       if (node.parent < 0) continue;
-      best = std::min(
-          best, segment_distance(reference.nodes[static_cast<std::size_t>(node.parent)].position,
-                                 node.position, p));
+      best = std::min(best, evaluate::distance_to_segment(
+                                reference.nodes[static_cast<std::size_t>(node.parent)].position,
+                                node.position, p));
     }
     distances.push_back(best);
   }

@@ -39,7 +39,7 @@ SegmentIndex::SegmentIndex(std::vector<RadiusSegment> segments, double cell_size
 NearestOnSegment SegmentIndex::nearest(Vec3 p) const {
   const auto [segment, d] = grid_.nearest(p, [this](std::uint32_t i, Vec3 q) {
     const auto& s = segments_[i];
-    return distance(q, lerp(s.a, s.b, closest_parameter(s.a, s.b, q)));
+    return distance_to_segment(s.a, s.b, q);
   });
   NearestOnSegment result;
   result.segment = segment;

@@ -27,12 +27,17 @@ struct NearestOnSegment {
 };
 
 /// Parameter in [0, 1] of the point of segment [a, b] nearest to p (0 for a point segment).
-// Inline: the fit score calls it some 70 times per input point.
+// Inline: the grid searches of the scores call it for every candidate segment of every query.
 inline double closest_parameter(Vec3 a, Vec3 b, Vec3 p) {
   const Vec3 axis = b - a;
   const double length_squared = dot(axis, axis);
   if (!(length_squared > 0.0)) return 0.0;
   return std::clamp(dot(p - a, axis) / length_squared, 0.0, 1.0);
+}
+
+/// Euclidean distance from p to segment [a, b].
+inline double distance_to_segment(Vec3 a, Vec3 b, Vec3 p) {
+  return distance(p, lerp(a, b, closest_parameter(a, b, p)));
 }
 
 /// Nearest-segment queries over a fixed set of segments, on a uniform grid (see BoxGrid).

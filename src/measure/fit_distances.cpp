@@ -19,6 +19,7 @@ namespace {
 
 using evaluate::Box;
 using evaluate::BoxGrid;
+using evaluate::distance_to_segment;
 using evaluate::RadiusSegment;
 
 /// The frusta of the model: one per edge, and a ball (a point segment) per lone node.
@@ -75,10 +76,6 @@ struct GroupedModel {
   std::vector<std::uint32_t> group_of_segment;
   std::vector<std::uint32_t> run_of_group;
 };
-
-double distance_to_segment(Vec3 a, Vec3 b, Vec3 p) {
-  return distance(p, lerp(a, b, evaluate::closest_parameter(a, b, p)));
-}
 
 /// The capsule of the segments order[first, end).
 ChainSpan span_of(const Model& model, const std::vector<std::uint32_t>& order, std::uint32_t first,
