@@ -6,39 +6,47 @@
 
 namespace geoskel {
 
+namespace {
+
+/// Every preset once: its name and the options it amounts to (kept beside apply_preset).
+struct PresetEntry {
+  Preset preset;
+  const char* name;
+  const char* options;
+};
+
+constexpr PresetEntry kPresets[] = {
+    {Preset::kTree, "tree", "--source lowest-z --max-edge-ratio 1.5"},
+    {Preset::kVessel, "vessel", "--keep-loops"},
+    {Preset::kScan, "scan", "--min-neighbors 12"},
+};
+
+const PresetEntry& entry_of(Preset preset) {
+  for (const PresetEntry& entry : kPresets) {
+    if (entry.preset == preset) return entry;
+  }
+  return kPresets[0];  // unreachable: every enumerator has an entry
+}
+
+}  // namespace
+
 Preset parse_preset(const std::string& text) {
-  if (text == "tree") return Preset::kTree;
-  if (text == "vessel") return Preset::kVessel;
-  if (text == "scan") return Preset::kScan;
+  for (const PresetEntry& entry : kPresets) {
+    if (text == entry.name) return entry.preset;
+  }
   throw Error(ErrorKind::kBadParams,
               "unknown preset '" + text + "' (expected tree, vessel or scan)");
 }
 
-std::string to_string(Preset preset) {
-  switch (preset) {
-    case Preset::kTree:
-      return "tree";
-    case Preset::kVessel:
-      return "vessel";
-    case Preset::kScan:
-      return "scan";
-  }
-  return "tree";
+std::string to_string(Preset preset) { return entry_of(preset).name; }
+
+std::vector<std::string> preset_names() {
+  std::vector<std::string> names;
+  for (const PresetEntry& entry : kPresets) names.emplace_back(entry.name);
+  return names;
 }
 
-std::vector<std::string> preset_names() { return {"tree", "vessel", "scan"}; }
-
-std::string describe_preset(Preset preset) {
-  switch (preset) {
-    case Preset::kTree:
-      return "--source lowest-z --max-edge-ratio 1.5";
-    case Preset::kVessel:
-      return "--keep-loops";
-    case Preset::kScan:
-      return "--min-neighbors 12";
-  }
-  return "";
-}
+std::string describe_preset(Preset preset) { return entry_of(preset).options; }
 
 void apply_preset(Params& params, Preset preset) {
   switch (preset) {
