@@ -2,19 +2,14 @@
 // geodesic tree, from one source per connected component in a single run.
 
 #include <limits>
-#include <queue>
 #include <utility>
 
+#include "geodesic/radix_heap.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/geodesic_field.hpp"
 
 namespace geoskel {
 namespace {
-
-using QueueEntry = std::pair<double, std::uint32_t>;
-// std::greater on (distance, vertex) pops the nearest vertex first and, among equals, the
-// smallest index, which makes the settling order and hence the tree reproducible.
-using MinQueue = std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>>;
 
 std::vector<std::uint32_t> farthest_per_source(const GeodesicField& field,
                                                const std::vector<std::uint32_t>& owner) {
@@ -38,17 +33,16 @@ GeodesicField compute_geodesic_field(const NeighborhoodGraph& graph,
   field.predecessor.assign(count, kNoVertex);
   std::vector<std::uint32_t> owner(count, kNoVertex);  // which source's tree a vertex is in
 
-  MinQueue queue;
+  detail::RadixHeap queue;
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const std::uint32_t source = sources[s];
     if (source >= count) throw Error(ErrorKind::kBadParams, "source index out of range");
     field.distance[source] = 0.0;
     owner[source] = static_cast<std::uint32_t>(s);
-    queue.emplace(0.0, source);
+    queue.push(0.0, source);
   }
   while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
+    const auto [d, u] = queue.pop();
     if (d > field.distance[u]) continue;  // a stale entry
     for (std::uint32_t e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
       const std::uint32_t v = graph.targets[e];
@@ -57,7 +51,7 @@ GeodesicField compute_geodesic_field(const NeighborhoodGraph& graph,
         field.distance[v] = candidate;
         field.predecessor[v] = u;
         owner[v] = owner[u];
-        queue.emplace(candidate, v);
+        queue.push(candidate, v);
       }
     }
   }

@@ -22,33 +22,49 @@ std::uint64_t spread_bits(std::uint64_t v) {
 
 }  // namespace
 
-std::vector<std::uint32_t> spatial_order(const PointCloud& cloud) {
-  const std::size_t count = cloud.size();
-  Vec3 low = cloud.points.empty() ? Vec3{} : cloud.points[0];
+std::vector<std::uint64_t> morton_codes(std::span<const Vec3> points) {
+  const std::size_t count = points.size();
+  Vec3 low = points.empty() ? Vec3{} : points[0];
   Vec3 high = low;
-  for (const Vec3& p : cloud.points) {
+  for (const Vec3& p : points) {
     low = {std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z)};
     high = {std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z)};
   }
+  constexpr double kLastCell = static_cast<double>((1u << kMortonBits) - 1);
   const double extent = std::max({high.x - low.x, high.y - low.y, high.z - low.z});
-  const double scale = extent > 0.0 ? static_cast<double>((1u << 21) - 1) / extent : 0.0;
+  const double scale = extent > 0.0 ? kLastCell / extent : 0.0;
   auto cell = [&](double value, double origin) {
-    return static_cast<std::uint64_t>(std::clamp((value - origin) * scale, 0.0, 2097151.0));
+    return static_cast<std::uint64_t>(std::clamp((value - origin) * scale, 0.0, kLastCell));
   };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(count);
+  std::vector<std::uint64_t> codes(count);
   const auto signed_count = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
-    const auto i = static_cast<std::size_t>(s);
-    const Vec3& p = cloud.points[i];
-    const std::uint64_t code = spread_bits(cell(p.x, low.x)) | spread_bits(cell(p.y, low.y)) << 1 |
-                               spread_bits(cell(p.z, low.z)) << 2;
-    keyed[i] = {code, static_cast<std::uint32_t>(i)};
+    const Vec3& p = points[static_cast<std::size_t>(s)];
+    codes[static_cast<std::size_t>(s)] = spread_bits(cell(p.x, low.x)) |
+                                         spread_bits(cell(p.y, low.y)) << 1 |
+                                         spread_bits(cell(p.z, low.z)) << 2;
   }
-  std::sort(keyed.begin(), keyed.end());
+  return codes;
+}
+
+std::vector<std::uint32_t> order_by_code(const std::vector<std::uint64_t>& codes) {
+  const std::size_t count = codes.size();
   std::vector<std::uint32_t> order(count);
+  if (std::is_sorted(codes.begin(), codes.end())) {
+    // Already along the curve (a cloud the pipeline has reordered): nothing to sort.
+    for (std::size_t k = 0; k < count; ++k) order[k] = static_cast<std::uint32_t>(k);
+    return order;
+  }
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(count);
+  for (std::size_t i = 0; i < count; ++i) keyed[i] = {codes[i], static_cast<std::uint32_t>(i)};
+  std::sort(keyed.begin(), keyed.end());
   for (std::size_t k = 0; k < count; ++k) order[k] = keyed[k].second;
   return order;
+}
+
+std::vector<std::uint32_t> spatial_order(const PointCloud& cloud) {
+  return order_by_code(morton_codes(cloud.points));
 }
 
 }  // namespace geoskel::detail
