@@ -3,7 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include <omp.h>
+
+#include "geoskel/error.hpp"
 #include "geoskel/level_sets.hpp"
 
 namespace geoskel {
@@ -13,24 +17,34 @@ namespace {
 // tiny edges, asking for more levels than any cloud can resolve.
 constexpr double kMaxLevelsPerComponent = 1e6;
 
+// LevelSets::offsets are 32-bit.
+constexpr std::uint64_t kMaxCrossings = std::numeric_limits<std::uint32_t>::max();
+
 struct ComponentLevels {
-  std::uint32_t component;
-  const double* first;  // the component's level values, ascending
+  const double* base;   // every component's level values, one after the other
+  const double* first;  // this component's, ascending
   const double* last;
 };
 
-/// Number of crossings contributed by the edges leaving `u` upward.
-std::uint32_t count_crossings_from(std::uint32_t u, const NeighborhoodGraph& graph,
-                                   const GeodesicField& field, const ComponentLevels& levels) {
-  const double du = field.distance[u];
-  std::uint32_t count = 0;
-  const double* begin = std::upper_bound(levels.first, levels.last, du);
-  for (std::uint32_t e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
-    const double dv = field.distance[graph.targets[e]];
-    if (!(dv > du)) continue;
-    count += static_cast<std::uint32_t>(std::upper_bound(begin, levels.last, dv) - begin);
+/// Calls visit(level, u, v, edge) for every crossing of an edge u -> v leaving a vertex of
+/// [begin, end) upward (d(u) < d(v)), in vertex, edge, level order.
+template <class LevelsOf, class Visit>
+void for_each_crossing(const NeighborhoodGraph& graph, const GeodesicField& field,
+                       const LevelsOf& levels_of, std::size_t begin, std::size_t end,
+                       const Visit& visit) {
+  for (std::size_t s = begin; s < end; ++s) {
+    const auto u = static_cast<std::uint32_t>(s);
+    const ComponentLevels levels = levels_of(u);
+    const double du = field.distance[u];
+    const double* first = std::upper_bound(levels.first, levels.last, du);
+    for (std::uint32_t e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
+      const std::uint32_t v = graph.targets[e];
+      const double dv = field.distance[v];
+      if (!(dv > du)) continue;
+      for (const double* level = first; level != levels.last && *level <= dv; ++level)
+        visit(static_cast<std::size_t>(level - levels.base), u, v, e);
+    }
   }
-  return count;
 }
 
 }  // namespace
@@ -94,52 +108,59 @@ LevelSets extract_level_sets(const NeighborhoodGraph& graph, const GeodesicField
   const std::size_t vertex_count = graph.vertex_count();
   auto levels_of = [&](std::uint32_t u) {
     const std::uint32_t c = components.label[u];
-    return ComponentLevels{c, sets.values.data() + sets.component_first_level[c],
+    return ComponentLevels{sets.values.data(), sets.values.data() + sets.component_first_level[c],
                            sets.values.data() + sets.component_first_level[c + 1]};
   };
 
-  // Pass 1: crossings per vertex, so pass 2 can write in vertex order from several threads.
-  std::vector<std::uint64_t> vertex_start(vertex_count + 1, 0);
-  const auto signed_count = static_cast<std::int64_t>(vertex_count);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t s = 0; s < signed_count; ++s) {
-    const auto u = static_cast<std::uint32_t>(s);
-    vertex_start[u + 1] = count_crossings_from(u, graph, field, levels_of(u));
-  }
-  for (std::size_t v = 0; v < vertex_count; ++v) vertex_start[v + 1] += vertex_start[v];
-
-  // Pass 2: the crossings in (lower, upper, level) order, with their level alongside.
-  std::vector<Crossing> by_vertex(vertex_start[vertex_count]);
-  std::vector<std::uint32_t> crossing_level(by_vertex.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t s = 0; s < signed_count; ++s) {
-    const auto u = static_cast<std::uint32_t>(s);
-    const ComponentLevels levels = levels_of(u);
-    const double du = field.distance[u];
-    std::uint64_t out = vertex_start[u];
-    const double* begin = std::upper_bound(levels.first, levels.last, du);
-    for (std::uint32_t e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
-      const std::uint32_t v = graph.targets[e];
-      const double dv = field.distance[v];
-      if (!(dv > du)) continue;
-      for (const double* level = begin; level != levels.last && *level <= dv; ++level) {
-        by_vertex[out] =
-            Crossing{u, v, static_cast<float>((*level - du) / (dv - du)), graph.lengths[e]};
-        crossing_level[out] = static_cast<std::uint32_t>(level - sets.values.data());
-        ++out;
+  // Each thread takes one run of vertices. Pass 1 counts its crossings per level; from the
+  // counts every (level, thread) pair gets its slice of the output, so pass 2 writes each
+  // crossing straight into place, in (level, lower, upper) order: inside a level the threads'
+  // runs follow each other in vertex order, whatever the number of threads.
+  const std::size_t level_count = sets.values.size();
+  std::vector<std::vector<std::uint64_t>> slot;  // per thread, per level: next output position
+  std::uint64_t total = 0;
+#pragma omp parallel
+  {
+    const auto thread_count = static_cast<std::size_t>(omp_get_num_threads());
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t begin = vertex_count * thread / thread_count;
+    const std::size_t end = vertex_count * (thread + 1) / thread_count;
+#pragma omp single
+    slot.assign(thread_count, std::vector<std::uint64_t>(level_count, 0));
+    std::vector<std::uint64_t>& mine = slot[thread];
+    for_each_crossing(
+        graph, field, levels_of, begin, end,
+        [&](std::size_t level, std::uint32_t, std::uint32_t, std::uint32_t) { ++mine[level]; });
+#pragma omp barrier
+#pragma omp single
+    {
+      sets.offsets.assign(level_count + 1, 0);
+      for (std::size_t level = 0; level < level_count; ++level) {
+        sets.offsets[level] = static_cast<std::uint32_t>(total);  // checked below
+        for (std::vector<std::uint64_t>& counts : slot) {
+          const std::uint64_t count = counts[level];
+          counts[level] = total;
+          total += count;
+        }
+      }
+      if (total <= kMaxCrossings) {
+        sets.offsets[level_count] = static_cast<std::uint32_t>(total);
+        sets.crossings.resize(total);
       }
     }
+    if (total <= kMaxCrossings) {
+      for_each_crossing(graph, field, levels_of, begin, end,
+                        [&](std::size_t level, std::uint32_t u, std::uint32_t v, std::uint32_t e) {
+                          const double du = field.distance[u];
+                          const double dv = field.distance[v];
+                          sets.crossings[mine[level]++] = Crossing{
+                              u, v, static_cast<float>((sets.values[level] - du) / (dv - du)),
+                              graph.lengths[e]};
+                        });
+    }
   }
-
-  // A stable counting sort by level keeps the (lower, upper) order inside each level.
-  const std::size_t level_count = sets.values.size();
-  sets.offsets.assign(level_count + 1, 0);
-  for (std::uint32_t level : crossing_level) ++sets.offsets[level + 1];
-  for (std::size_t l = 0; l < level_count; ++l) sets.offsets[l + 1] += sets.offsets[l];
-  std::vector<std::uint32_t> next(sets.offsets.begin(), sets.offsets.end() - 1);
-  sets.crossings.resize(by_vertex.size());
-  for (std::size_t i = 0; i < by_vertex.size(); ++i) {
-    sets.crossings[next[crossing_level[i]]++] = by_vertex[i];
+  if (total > kMaxCrossings) {
+    throw Error(ErrorKind::kLimit, "too many level-set crossings for 32-bit offsets");
   }
   return sets;
 }
