@@ -282,6 +282,7 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
   const std::vector<Edge> bridges =
       bridge_contours ? find_bridge_edges(cloud, lists, static_cast<std::size_t>(range.first))
                       : std::vector<Edge>{};
+  lists.index.reset();  // its memory is wanted for the graph now
   if (neighbor_count > 0)
     return symmetric_graph(cloud, lists, bridges, neighbor_count, max_edge_ratio);
   auto counts = component_counts_by_order(lists, bridges, count, range.first_query);

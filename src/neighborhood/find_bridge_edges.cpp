@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
-#include "detail/point_kd_tree.hpp"
 #include "neighborhood/bridge_edges.hpp"
+#include "neighborhood/morton_octree.hpp"
+#include "neighborhood/nearest_neighbor_lists.hpp"
 
 namespace geoskel::detail {
 namespace {
@@ -72,27 +74,37 @@ std::vector<Edge> find_bridge_edges(const PointCloud& cloud, const NearestNeighb
   }
   if (along.empty()) return {};
 
-  const PointKdTree tree(cloud.points);
+  std::optional<MortonOctree> own_index;
+  if (!lists.index) own_index = build_morton_octree(cloud.points, kNeighborLeafSize);
+  const MortonOctree& index = lists.index ? *lists.index : *own_index;
+  auto direction = [&](std::uint32_t i) {
+    const Vec3 first = cloud.points[lists.indices[i * lists.row_length]] - cloud.points[i];
+    return first * (1.0 / norm(first));
+  };
   std::vector<std::vector<Edge>> per_point(along.size());
-  const auto signed_count = static_cast<std::int64_t>(along.size());
-#pragma omp parallel
+  // A small contour (near the pole of a cap) is denser than the pool reaches across: the
+  // points that found fewer than two bridges look again in the wide pool.
+  std::vector<std::uint32_t> again;
   {
-    std::vector<std::uint32_t> found(wide_pool);
-    std::vector<float> d2(wide_pool);
-#pragma omp for schedule(static)
-    for (std::int64_t a = 0; a < signed_count; ++a) {
-      const std::uint32_t i = along[static_cast<std::size_t>(a)];
-      const Vec3 first = cloud.points[lists.indices[i * lists.row_length]] - cloud.points[i];
-      const Vec3 u = first * (1.0 / norm(first));
-      std::vector<Edge>& bridges = per_point[static_cast<std::size_t>(a)];
-      std::size_t got = tree.nearest(cloud.points[i], pool, found.data(), d2.data());
-      if (add_bridges_of(i, cloud, u, found.data(), got, bridges) < 2 && wide_pool > pool) {
-        // A small contour (near the pole of a cap) is denser than the pool reaches across.
-        bridges.clear();
-        got = tree.nearest(cloud.points[i], wide_pool, found.data(), d2.data());
-        add_bridges_of(i, cloud, u, found.data(), got, bridges);
+    const NearestNeighborLists pool_lists = find_nearest_neighbors_of(index, along, pool - 1);
+    for (std::size_t a = 0; a < along.size(); ++a) {
+      const std::uint32_t i = along[a];
+      const std::uint32_t* row = pool_lists.indices.data() + a * pool_lists.row_length;
+      if (add_bridges_of(i, cloud, direction(i), row, pool - 1, per_point[a]) < 2 &&
+          wide_pool > pool) {
+        per_point[a].clear();
+        again.push_back(static_cast<std::uint32_t>(a));
       }
     }
+  }
+  std::vector<std::uint32_t> again_points(again.size());
+  for (std::size_t r = 0; r < again.size(); ++r) again_points[r] = along[again[r]];
+  const NearestNeighborLists wide_lists =
+      find_nearest_neighbors_of(index, again_points, wide_pool - 1);
+  for (std::size_t r = 0; r < again.size(); ++r) {
+    const std::uint32_t i = again_points[r];
+    add_bridges_of(i, cloud, direction(i), wide_lists.indices.data() + r * wide_lists.row_length,
+                   wide_pool - 1, per_point[again[r]]);
   }
   std::vector<Edge> edges;
   for (const std::vector<Edge>& bridges : per_point)

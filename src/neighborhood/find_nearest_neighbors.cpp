@@ -9,7 +9,10 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
+#include <numeric>
 #include <queue>
+#include <span>
 #include <utility>
 
 #include "neighborhood/morton_octree.hpp"
@@ -17,10 +20,6 @@
 
 namespace geoskel::detail {
 namespace {
-
-// Points per leaf: enough to share a walk of the tree, few enough that a leaf's box stays
-// near the size of one point's neighbourhood.
-constexpr std::size_t kLeafSize = 48;
 
 // Fails every comparison: a point's distance to itself is set to it, so it is never offered.
 constexpr float kNever = std::numeric_limits<float>::quiet_NaN();
@@ -62,10 +61,10 @@ struct LeafSearch {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
 };
 
-/// Offers the points of leaf `other` to the points of `leaf` that it can improve. The
+/// Offers the points of leaf `other` to the queried points that it can improve. The
 /// distances to a whole leaf are computed first, in a loop the compiler vectorizes; the
 /// branchy part then only sees the few that beat a list's worst.
-void scan_leaf(const MortonOctree& tree, const MortonOctree::Node& leaf,
+void scan_leaf(const MortonOctree& tree, std::span<const std::uint32_t> slots,
                const MortonOctree::Node& other, LeafSearch& search) {
   const std::uint32_t other_size = other.end - other.begin;
   search.scratch.resize(other_size);
@@ -73,8 +72,9 @@ void scan_leaf(const MortonOctree& tree, const MortonOctree::Node& leaf,
   const float* ox = tree.x.data() + other.begin;
   const float* oy = tree.y.data() + other.begin;
   const float* oz = tree.z.data() + other.begin;
-  for (std::uint32_t p = leaf.begin; p < leaf.end; ++p) {
-    BestList& best = search.lists[p - leaf.begin];
+  for (std::size_t query = 0; query < slots.size(); ++query) {
+    const std::uint32_t p = slots[query];
+    BestList& best = search.lists[query];
     const float px = tree.x[p];
     const float py = tree.y[p];
     const float pz = tree.z[p];
@@ -99,21 +99,23 @@ float worst_of(const std::vector<BestList>& lists) {
   return worst;
 }
 
-/// The k nearest of every point of `leaf`, written to their rows of `out`.
-void search_leaf(const MortonOctree& tree, std::uint32_t leaf_index, std::size_t k,
+/// The k nearest of the points `slots` of leaf `leaf_index` (all of them or some), written
+/// to rows row_of(q) of `out`, q the query's position in `slots`.
+template <class RowOf>
+void search_leaf(const MortonOctree& tree, std::uint32_t leaf_index,
+                 std::span<const std::uint32_t> slots, std::size_t k, const RowOf& row_of,
                  LeafSearch& search, std::uint32_t* out) {
   const MortonOctree::Node& leaf = tree.nodes[leaf_index];
-  const std::size_t size = leaf.end - leaf.begin;
+  const std::size_t size = slots.size();
   search.d2.resize(size * k);
   search.id.resize(size * k);
   search.lists.clear();
   for (std::size_t p = 0; p < size; ++p)
     search.lists.emplace_back(search.d2.data() + p * k, search.id.data() + p * k, k);
-  // Nodes nearest the leaf first; once the nearest left is farther than every point's k-th
-  // neighbour so far, no node left can change any list.
   // The leaf's own points first: most neighbours are there, and the bound they give prunes
-  // the walk from its start.
-  scan_leaf(tree, leaf, leaf, search);
+  // the walk from its start. Then nodes nearest the leaf first; once the nearest left is
+  // farther than every list's k-th neighbour so far, no node left can change any list.
+  scan_leaf(tree, slots, leaf, search);
   float bound = worst_of(search.lists);
   search.queue = {};
   search.queue.emplace(0.0F, 0u);
@@ -124,7 +126,7 @@ void search_leaf(const MortonOctree& tree, std::uint32_t leaf_index, std::size_t
     const MortonOctree::Node& node = tree.nodes[index];
     if (index == leaf_index) continue;
     if (node.child_count == 0) {
-      scan_leaf(tree, leaf, node, search);
+      scan_leaf(tree, slots, node, search);
       bound = worst_of(search.lists);
       continue;
     }
@@ -135,8 +137,8 @@ void search_leaf(const MortonOctree& tree, std::uint32_t leaf_index, std::size_t
     }
   }
   for (std::size_t p = 0; p < size; ++p) {
-    std::uint32_t* row = out + static_cast<std::size_t>(tree.order[leaf.begin + p]) * k;
-    const std::uint32_t self = tree.order[leaf.begin + p];
+    std::uint32_t* row = out + static_cast<std::size_t>(row_of(p)) * k;
+    const std::uint32_t self = tree.order[slots[p]];
     for (std::size_t j = 0; j < k; ++j) {
       const std::uint32_t id = search.id[p * k + j];
       // Only when k >= the cloud's size, which the callers never ask for: pad with self.
@@ -153,16 +155,72 @@ NearestNeighborLists find_nearest_neighbors(const PointCloud& cloud, std::size_t
   const std::size_t n = cloud.size();
   lists.indices.assign(n * k, 0);
   if (n == 0 || k == 0) return lists;
-  const MortonOctree tree = build_morton_octree(cloud.points, kLeafSize);
-  const auto leaf_count = static_cast<std::int64_t>(tree.leaves.size());
+  auto tree =
+      std::make_shared<const MortonOctree>(build_morton_octree(cloud.points, kNeighborLeafSize));
+  const auto leaf_count = static_cast<std::int64_t>(tree->leaves.size());
 #pragma omp parallel
   {
     LeafSearch search;
+    std::vector<std::uint32_t> slots;
     // Leaves differ in cost (dense spots, duplicates); each writes only its own rows, so the
     // result does not depend on which thread takes which.
 #pragma omp for schedule(dynamic, 64)
     for (std::int64_t s = 0; s < leaf_count; ++s) {
-      search_leaf(tree, tree.leaves[static_cast<std::size_t>(s)], k, search, lists.indices.data());
+      const std::uint32_t leaf = tree->leaves[static_cast<std::size_t>(s)];
+      slots.resize(tree->nodes[leaf].end - tree->nodes[leaf].begin);
+      std::iota(slots.begin(), slots.end(), tree->nodes[leaf].begin);
+      search_leaf(
+          *tree, leaf, slots, k, [&](std::size_t q) { return tree->order[slots[q]]; }, search,
+          lists.indices.data());
+    }
+  }
+  lists.index = std::move(tree);
+  return lists;
+}
+
+NearestNeighborLists find_nearest_neighbors_of(const MortonOctree& tree,
+                                               std::span<const std::uint32_t> queries,
+                                               std::size_t k) {
+  NearestNeighborLists lists;
+  lists.row_length = k;
+  lists.indices.assign(queries.size() * k, 0);
+  if (queries.empty() || k == 0) return lists;
+  // The queries by sorted slot, each with its row, then cut at the leaves' boundaries.
+  std::vector<std::uint32_t> slot_of_input(tree.size());
+  for (std::size_t slot = 0; slot < tree.size(); ++slot)
+    slot_of_input[tree.order[slot]] = static_cast<std::uint32_t>(slot);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> by_slot(queries.size());  // (slot, row)
+  for (std::size_t row = 0; row < queries.size(); ++row)
+    by_slot[row] = {slot_of_input[queries[row]], static_cast<std::uint32_t>(row)};
+  std::sort(by_slot.begin(), by_slot.end());
+  std::vector<std::uint32_t> group_leaf;
+  std::vector<std::size_t> group_start;
+  std::size_t next = 0;
+  for (std::uint32_t leaf : tree.leaves) {
+    const std::size_t start = next;
+    while (next < by_slot.size() && by_slot[next].first < tree.nodes[leaf].end) ++next;
+    if (next > start) {
+      group_leaf.push_back(leaf);
+      group_start.push_back(start);
+    }
+  }
+  group_start.push_back(by_slot.size());
+  const auto group_count = static_cast<std::int64_t>(group_leaf.size());
+#pragma omp parallel
+  {
+    LeafSearch search;
+    std::vector<std::uint32_t> slots;
+    std::vector<std::uint32_t> rows;
+#pragma omp for schedule(dynamic, 16)
+    for (std::int64_t g = 0; g < group_count; ++g) {
+      const auto group = static_cast<std::size_t>(g);
+      slots.clear();
+      for (std::size_t q = group_start[group]; q < group_start[group + 1]; ++q)
+        slots.push_back(by_slot[q].first);
+      const std::size_t first = group_start[group];
+      search_leaf(
+          tree, group_leaf[group], slots, k,
+          [&](std::size_t q) { return by_slot[first + q].second; }, search, lists.indices.data());
     }
   }
   return lists;

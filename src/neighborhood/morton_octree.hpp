@@ -12,6 +12,10 @@
 
 namespace geoskel::detail {
 
+/// Points per leaf for neighbour queries: enough to share a walk of the tree, few enough that
+/// a leaf's box stays near the size of one point's neighbourhood.
+inline constexpr std::size_t kNeighborLeafSize = 48;
+
 /// Axis-aligned box in the octree's float coordinates.
 struct FloatBox {
   float low[3];

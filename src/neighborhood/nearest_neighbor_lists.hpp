@@ -4,6 +4,8 @@
 // entries of each row are the n nearest, so graphs of every order n <= k come from one query.
 
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <vector>
 
 #include "geoskel/neighborhood_graph.hpp"
@@ -11,12 +13,24 @@
 
 namespace geoskel::detail {
 
+struct MortonOctree;
+
 struct NearestNeighborLists {
   std::size_t row_length = 0;          ///< k
   std::vector<std::uint32_t> indices;  ///< size points * k, row i = neighbours of point i
+  /// The index the lists were found with, for later queries on the same cloud (empty for
+  /// lists of a subset).
+  std::shared_ptr<const MortonOctree> index;
 };
 
+/// The k nearest others of every point, nearest first, ties in distance to the smaller
+/// index; rows padded with the point itself only when k >= size.
 NearestNeighborLists find_nearest_neighbors(const PointCloud& cloud, std::size_t k);
+
+/// The same for the points `queries` of the tree's cloud only: row r is queries[r]'s.
+NearestNeighborLists find_nearest_neighbors_of(const MortonOctree& tree,
+                                               std::span<const std::uint32_t> queries,
+                                               std::size_t k);
 
 /// How many neighbours build_neighborhood_graph asks for first, so that a caller who needs
 /// nearest neighbours anyway (the outlier test) can ask once for both.

@@ -124,6 +124,20 @@ TEST(FindNearestNeighbors, TooFewPointsPadWithSelf) {
   EXPECT_TRUE(find_nearest_neighbors(PointCloud{}, 5).indices.empty());
 }
 
+TEST(FindNearestNeighbors, SomePointsOnlyGiveTheirRowsOfTheWholeQuery) {
+  const PointCloud cloud = uniform_cube(3000, 31);
+  const NearestNeighborLists all = find_nearest_neighbors(cloud, 40);
+  ASSERT_TRUE(all.index);
+  const std::vector<std::uint32_t> queries{2999, 5, 17, 5, 1200, 0};  // unsorted, one repeated
+  const NearestNeighborLists some = find_nearest_neighbors_of(*all.index, queries, 40);
+  ASSERT_EQ(some.indices.size(), queries.size() * 40);
+  for (std::size_t r = 0; r < queries.size(); ++r) {
+    for (std::size_t j = 0; j < 40; ++j)
+      EXPECT_EQ(some.indices[r * 40 + j], all.indices[queries[r] * 40 + j]) << r << " " << j;
+  }
+  EXPECT_TRUE(find_nearest_neighbors_of(*all.index, {}, 40).indices.empty());
+}
+
 TEST(FindNearestNeighbors, ResultDoesNotDependOnThreadCount) {
   const PointCloud cloud = uniform_cube(20000, 23);
   const int threads = omp_get_max_threads();
