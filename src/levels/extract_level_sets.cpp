@@ -5,8 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include <omp.h>
-
+#include "detail/parallel_buckets.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/level_sets.hpp"
 
@@ -112,56 +111,27 @@ LevelSets extract_level_sets(const NeighborhoodGraph& graph, const GeodesicField
                            sets.values.data() + sets.component_first_level[c + 1]};
   };
 
-  // Each thread takes one run of vertices. Pass 1 counts its crossings per level; from the
-  // counts every (level, thread) pair gets its slice of the output, so pass 2 writes each
-  // crossing straight into place, in (level, lower, upper) order: inside a level the threads'
-  // runs follow each other in vertex order, whatever the number of threads.
-  const std::size_t level_count = sets.values.size();
-  std::vector<std::vector<std::uint64_t>> slot;  // per thread, per level: next output position
-  std::uint64_t total = 0;
-#pragma omp parallel
-  {
-    const auto thread_count = static_cast<std::size_t>(omp_get_num_threads());
-    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t begin = vertex_count * thread / thread_count;
-    const std::size_t end = vertex_count * (thread + 1) / thread_count;
-#pragma omp single
-    slot.assign(thread_count, std::vector<std::uint64_t>(level_count, 0));
-    std::vector<std::uint64_t>& mine = slot[thread];
-    for_each_crossing(
-        graph, field, levels_of, begin, end,
-        [&](std::size_t level, std::uint32_t, std::uint32_t, std::uint32_t) { ++mine[level]; });
-#pragma omp barrier
-#pragma omp single
-    {
-      sets.offsets.assign(level_count + 1, 0);
-      for (std::size_t level = 0; level < level_count; ++level) {
-        sets.offsets[level] = static_cast<std::uint32_t>(total);  // checked below
-        for (std::vector<std::uint64_t>& counts : slot) {
-          const std::uint64_t count = counts[level];
-          counts[level] = total;
-          total += count;
-        }
-      }
-      if (total <= kMaxCrossings) {
-        sets.offsets[level_count] = static_cast<std::uint32_t>(total);
-        sets.crossings.resize(total);
-      }
-    }
-    if (total <= kMaxCrossings) {
-      for_each_crossing(graph, field, levels_of, begin, end,
-                        [&](std::size_t level, std::uint32_t u, std::uint32_t v, std::uint32_t e) {
-                          const double du = field.distance[u];
-                          const double dv = field.distance[v];
-                          sets.crossings[mine[level]++] = Crossing{
-                              u, v, static_cast<float>((sets.values[level] - du) / (dv - du)),
-                              graph.lengths[e]};
-                        });
-    }
-  }
+  // Grouped by level in one parallel pass, in (lower, upper) order inside each level.
+  std::vector<std::uint64_t> offsets;
+  const std::uint64_t total = detail::bucket_in_order(
+      vertex_count, sets.values.size(),
+      [&](std::size_t begin, std::size_t end, const auto& emit) {
+        for_each_crossing(
+            graph, field, levels_of, begin, end,
+            [&](std::size_t level, std::uint32_t u, std::uint32_t v, std::uint32_t e) {
+              emit(level, [&] {
+                const double du = field.distance[u];
+                const double dv = field.distance[v];
+                return Crossing{u, v, static_cast<float>((sets.values[level] - du) / (dv - du)),
+                                graph.lengths[e]};
+              });
+            });
+      },
+      offsets, sets.crossings, kMaxCrossings);
   if (total > kMaxCrossings) {
     throw Error(ErrorKind::kLimit, "too many level-set crossings for 32-bit offsets");
   }
+  sets.offsets.assign(offsets.begin(), offsets.end());  // each within 32 bits, checked above
   return sets;
 }
 

@@ -20,6 +20,9 @@ std::uint64_t spread_bits(std::uint64_t v) {
   return v;
 }
 
+// Top bits of the code that split the sort into independent buckets.
+constexpr int kBucketBits = 12;
+
 }  // namespace
 
 std::vector<std::uint64_t> morton_codes(std::span<const Vec3> points) {
@@ -56,9 +59,26 @@ std::vector<std::uint32_t> order_by_code(const std::vector<std::uint64_t>& codes
     for (std::size_t k = 0; k < count; ++k) order[k] = static_cast<std::uint32_t>(k);
     return order;
   }
+  // One counting pass on the top bits deals the (code, index) pairs into buckets, in index
+  // order; the buckets are then sorted on their own, in parallel. Pairs are distinct, so the
+  // order is the same as one sort of all of them, whatever the number of threads.
+  constexpr int kShift = 3 * kMortonBits - kBucketBits;
+  std::vector<std::size_t> start((std::size_t{1} << kBucketBits) + 1, 0);
+  for (std::uint64_t code : codes) ++start[(code >> kShift) + 1];
+  for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(count);
-  for (std::size_t i = 0; i < count; ++i) keyed[i] = {codes[i], static_cast<std::uint32_t>(i)};
-  std::sort(keyed.begin(), keyed.end());
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < count; ++i)
+      keyed[fill[codes[i] >> kShift]++] = {codes[i], static_cast<std::uint32_t>(i)};
+  }
+  const auto bucket_count = static_cast<std::int64_t>(start.size() - 1);
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::int64_t b = 0; b < bucket_count; ++b) {
+    const auto bucket = static_cast<std::size_t>(b);
+    std::sort(keyed.begin() + static_cast<std::ptrdiff_t>(start[bucket]),
+              keyed.begin() + static_cast<std::ptrdiff_t>(start[bucket + 1]));
+  }
   for (std::size_t k = 0; k < count; ++k) order[k] = keyed[k].second;
   return order;
 }

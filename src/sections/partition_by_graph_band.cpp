@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "detail/parallel_buckets.hpp"
 #include "detail/union_find.hpp"
 #include "sections/level_partition.hpp"
 
@@ -36,24 +38,19 @@ BandMembers band_members(const GeodesicField& field, const LevelSets& levels,
     if (!std::isfinite(d)) last = first;
   };
   BandMembers bands;
-  bands.offsets.assign(levels.level_count() + 1, 0);
-  for (std::size_t v = 0; v < vertex_count; ++v) {
-    const double *first = nullptr, *last = nullptr;
-    level_range(v, first, last);
-    for (const double* l = first; l != last; ++l)
-      ++bands.offsets[static_cast<std::size_t>(l - levels.values.data()) + 1];
-  }
-  for (std::size_t l = 0; l < levels.level_count(); ++l) bands.offsets[l + 1] += bands.offsets[l];
-  bands.vertices.resize(bands.offsets.back());
-  std::vector<std::uint64_t> fill(bands.offsets.begin(), bands.offsets.end() - 1);
-  for (std::size_t v = 0; v < vertex_count; ++v) {
-    const double *first = nullptr, *last = nullptr;
-    level_range(v, first, last);
-    for (const double* l = first; l != last; ++l) {
-      bands.vertices[fill[static_cast<std::size_t>(l - levels.values.data())]++] =
-          static_cast<std::uint32_t>(v);
-    }
-  }
+  bucket_in_order(
+      vertex_count, levels.level_count(),
+      [&](std::size_t begin, std::size_t end, const auto& emit) {
+        for (std::size_t v = begin; v < end; ++v) {
+          const double *first = nullptr, *last = nullptr;
+          level_range(v, first, last);
+          for (const double* l = first; l != last; ++l) {
+            emit(static_cast<std::size_t>(l - levels.values.data()),
+                 [v] { return static_cast<std::uint32_t>(v); });
+          }
+        }
+      },
+      bands.offsets, bands.vertices, std::numeric_limits<std::uint64_t>::max());
   return bands;
 }
 
