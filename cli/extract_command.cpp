@@ -26,11 +26,17 @@
 #include "geoskel/write.hpp"
 #include "memory_limits.hpp"
 #include "progress_line.hpp"
+#include "reuse_freed_memory.hpp"
 #include "tubes_command.hpp"
 #include "view_command.hpp"
 
 namespace geoskel::cli {
 namespace {
+
+// Heap faulted in before a run, per point: three quarters of the smallest peak measured (the
+// benchmark tree at n = 10, 324 bytes a point at 1M points), so that the peak stays the run's
+// own; 1M points went from 2.80 to 2.54 s on 2 threads on this VM.
+constexpr std::size_t kPrefaultBytesPerPoint = 240;
 
 bool has_skeleton_extension(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
@@ -159,6 +165,7 @@ Result extract_with_limits(const ExtractOptions& options, const PointCloud& clou
   // The reader has allocated the points by now (its buffer is gone); the pipeline, which
   // needs ten to thirty times as much, has not.
   check_limits(options.input, points.size(), params, options.max_points, max_memory);
+  prefault_heap(points.size() * kPrefaultBytesPerPoint, params.threads);
   ProgressLine progress(options.input, options.progress && !options.quiet);
   RunOptions run;
   run.progress = [&progress](std::string_view stage, double fraction) {

@@ -1,17 +1,49 @@
 #include "reuse_freed_memory.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <cstdlib>  // defines __GLIBC__ where glibc is the C library
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <unistd.h>
 #endif
 
 namespace geoskel::cli {
+namespace {
+
+constexpr std::size_t kKeptFreeBytes = std::size_t{1} << 30;
+
+}  // namespace
 
 void reuse_freed_memory() {
 #if defined(__GLIBC__)
-  mallopt(M_MMAP_MAX, 0);              // large blocks come from the heap too
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);  // and stay mapped when freed (up to 1 GiB free)
+  mallopt(M_MMAP_MAX, 0);  // large blocks come from the heap too
+  mallopt(M_TRIM_THRESHOLD, static_cast<int>(kKeptFreeBytes));  // and stay mapped when freed
+#endif
+}
+
+void prefault_heap(std::size_t bytes, int threads) {
+#if defined(__GLIBC__)
+  bytes = std::min<std::size_t>(bytes, INT_MAX - kKeptFreeBytes / 16);
+  if (bytes < kPrefaultMinimumBytes) return;
+  // Kept when freed: the trim threshold must exceed the block.
+  mallopt(M_TRIM_THRESHOLD,
+          static_cast<int>(std::max<std::size_t>(kKeptFreeBytes, bytes + kKeptFreeBytes / 16)));
+  auto* block = static_cast<volatile char*>(std::malloc(bytes));
+  if (block == nullptr) return;
+  const auto page = static_cast<std::size_t>(std::max(4096L, sysconf(_SC_PAGESIZE)));
+  const auto pages = static_cast<std::int64_t>(bytes / page);
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for schedule(static) num_threads(team)
+  for (std::int64_t i = 0; i < pages; ++i) block[static_cast<std::size_t>(i) * page] = 0;
+  std::free(const_cast<char*>(block));
+#else
+  (void)bytes;
+  (void)threads;
 #endif
 }
 

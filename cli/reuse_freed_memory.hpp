@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+
 namespace geoskel::cli {
 
 /// Asks the C library to keep freed memory for the next allocation instead of handing it back
@@ -10,5 +12,15 @@ namespace geoskel::cli {
 /// memory at 1M points grew from 316 to 348 MB (measured), still well under the 400 bytes a
 /// point the CLI aims for. Process-wide, so only the CLI does it, never the library.
 void reuse_freed_memory();
+
+/// Below this, prefault_heap does nothing: a small run pays few faults.
+inline constexpr std::size_t kPrefaultMinimumBytes = std::size_t{64} << 20;
+
+/// Maps `bytes` of heap from `threads` threads at once (0: all) and frees them again, kept for
+/// reuse (after reuse_freed_memory). On this VM the first touch of a page is dear (3 s per GB
+/// from one thread, 1.5 s from two, measured), and the pipeline's large arrays are mostly
+/// first written by one thread (a vector's zero fill): faulting the heap in parallel first
+/// halves that cost. Give it less than the run will use, or the peak memory grows.
+void prefault_heap(std::size_t bytes, int threads);
 
 }  // namespace geoskel::cli
