@@ -119,7 +119,8 @@ std::uint64_t max_memory_of(const ExtractOptions& options) {
 }
 
 /// The limits checked on the count a PLY or LAS header declares, before the file is read (a
-/// voxel sample's size is not known before, so then only after).
+/// voxel sample's size is not known before, so then only after). The heap is faulted in then
+/// too, so that the reader's buffers land on mapped pages as well.
 void check_limits_of_header(const ExtractOptions& options) {
   if (is_standard_stream(options.input) || options.voxel > 0.0) return;
   const std::optional<std::uint64_t> count =
@@ -127,6 +128,8 @@ void check_limits_of_header(const ExtractOptions& options) {
   if (count) {
     check_limits(options.input, static_cast<std::size_t>(*count), options.params,
                  options.max_points, max_memory_of(options));
+    prefault_heap(static_cast<std::size_t>(*count) * kPrefaultBytesPerPoint,
+                  options.params.threads);
   }
 }
 

@@ -17,6 +17,10 @@ namespace {
 
 constexpr std::size_t kKeptFreeBytes = std::size_t{1} << 30;
 
+// What an earlier call faulted in and left in the heap (kept, as it is never trimmed below
+// the threshold set for it): a later call for as much or less has nothing to do.
+std::size_t prefaulted_bytes = 0;
+
 }  // namespace
 
 void reuse_freed_memory() {
@@ -29,7 +33,7 @@ void reuse_freed_memory() {
 void prefault_heap(std::size_t bytes, int threads) {
 #if defined(__GLIBC__)
   bytes = std::min<std::size_t>(bytes, INT_MAX - kKeptFreeBytes / 16);
-  if (bytes < kPrefaultMinimumBytes) return;
+  if (bytes < kPrefaultMinimumBytes || bytes <= prefaulted_bytes) return;
   // Kept when freed: the trim threshold must exceed the block.
   mallopt(M_TRIM_THRESHOLD,
           static_cast<int>(std::max<std::size_t>(kKeptFreeBytes, bytes + kKeptFreeBytes / 16)));
@@ -41,6 +45,7 @@ void prefault_heap(std::size_t bytes, int threads) {
 #pragma omp parallel for schedule(static) num_threads(team)
   for (std::int64_t i = 0; i < pages; ++i) block[static_cast<std::size_t>(i) * page] = 0;
   std::free(const_cast<char*>(block));
+  prefaulted_bytes = bytes;
 #else
   (void)bytes;
   (void)threads;

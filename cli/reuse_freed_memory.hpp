@@ -20,7 +20,8 @@ inline constexpr std::size_t kPrefaultMinimumBytes = std::size_t{64} << 20;
 /// reuse (after reuse_freed_memory). On this VM the first touch of a page is dear (3 s per GB
 /// from one thread, 1.5 s from two, measured), and the pipeline's large arrays are mostly
 /// first written by one thread (a vector's zero fill): faulting the heap in parallel first
-/// halves that cost. Give it less than the run will use, or the peak memory grows.
+/// halves that cost. Give it less than the run will use, or the peak memory grows. A call for
+/// no more than an earlier one does nothing.
 void prefault_heap(std::size_t bytes, int threads);
 
 }  // namespace geoskel::cli
