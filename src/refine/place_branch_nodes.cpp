@@ -106,6 +106,14 @@ bool meeting_point(const std::vector<Line>& lines, Vec3& out) {
   return is_finite(out);
 }
 
+// Branch nodes closer than this many radii along the skeleton are one junction. A split is only
+// seen once the level sets have passed its crotch, r / sin(theta / 2) beyond the junction for
+// branches theta apart: 1.41 r for a right-angle split, so two splits nearer than that cannot
+// be told apart from one split into three. Measured on the quality suite (154 cases): with 1 r,
+// branch-node counts were exact in 75.3 % of the cases, with 1.5 r in 85.7 % (mean distance
+// 0.141 -> 0.136 r); 2 r gave the same as 1.5 r.
+constexpr double kCascadeFactor = 1.5;
+
 /// Collapses branch nodes whose parent branch node is closer than `factor` times the radius of
 /// the chain between them: the children of the lower one move up. Returns the nodes to drop.
 std::vector<bool> collapse_cascades(Skeleton& skeleton, double factor) {
@@ -251,7 +259,8 @@ void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::si
 }  // namespace
 
 std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton) {
-  std::vector<std::int32_t> remap = keep_nodes(skeleton, collapse_cascades(skeleton, 1.0));
+  std::vector<std::int32_t> remap =
+      keep_nodes(skeleton, collapse_cascades(skeleton, kCascadeFactor));
   std::vector<bool> keep(skeleton.size(), true);
   const detail::SkeletonChildren kids(skeleton);
   for (std::size_t b = 0; b < skeleton.size(); ++b) {
