@@ -17,7 +17,7 @@ namespace geoskel {
 std::vector<std::int32_t> prune_spurs(Skeleton& skeleton, double spur_length);
 
 /// Moves every branch node to where its branches meet (paper §6: branch points land one level
-/// late). Branch nodes closer to each other than the radius between them are first merged
+/// late). Branch nodes closer to each other than 1.5 times the radius between them are first merged
 /// into one; then each is moved to the least-squares meeting point of straight fits of its
 /// child branches and of its parent branch beyond the merged zone, and the nodes of merged
 /// sections between that point and the split are removed. Returns the old-to-new node map,
