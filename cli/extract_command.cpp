@@ -298,6 +298,10 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
   cmd->add_flag("--no-branch-placement", options.no_branch_placement,
                 "Keep branch nodes where the level set splits (the paper), instead of moving "
                 "them back to where the branches meet");
+  cmd->add_flag("--keep-hole-tips", options.keep_hole_tips,
+                "Keep the short leaf branches whose end touches the surface farther along the "
+                "tree (fronts that split around a hole and stopped where they met again), "
+                "which are removed by default");
   cmd->add_flag("--no-circle-fit", options.no_circle_fit,
                 "Axis points are the sections' barycenters (the paper) instead of fitted circle "
                 "centres");
@@ -370,6 +374,7 @@ int run_extract_command(ExtractOptions& options) {
     options.params.source = parse_source(options.source);
     options.params.section_rule = parse_section_rule(options.sections);
     if (options.no_branch_placement) options.params.place_branch_nodes = false;
+    if (options.keep_hole_tips) options.params.drop_hole_tips = false;
     if (options.no_circle_fit) options.params.fit_circles = false;
     if (options.no_contour_bridges) options.params.bridge_contours = false;
     if (options.no_fit) options.params.compute_fit = false;

@@ -147,6 +147,8 @@ const std::vector<Keyword>& keywords() {
              &Params::cap_radius_ratio),
       member("place_branch_nodes", "move branch nodes to where the branches meet",
              &Params::place_branch_nodes),
+      member("drop_hole_tips", "remove leaf branches that are fronts stopped by a hole",
+             &Params::drop_hole_tips),
       member("smooth_spacing", "resample each branch as a spline at this spacing; 0 = off",
              &Params::smooth_spacing),
       member("max_edge_ratio", "cut graph edges longer than this many n-th-neighbour distances",

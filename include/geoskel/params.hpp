@@ -106,6 +106,10 @@ struct Params {
   /// Move branch nodes back to where the branches meet (see place_branch_nodes); false keeps
   /// the paper's placement at the first level that splits.
   bool place_branch_nodes = true;
+  /// Remove the leaf branches that are fronts stopped by a hole in the surface (see
+  /// drop_hole_tips); false keeps them. Not applied with keep_loops, where such facing tips
+  /// are where the loops close.
+  bool drop_hole_tips = true;
   /// Each branch replaced by a smoothing spline resampled at this spacing (cloud units; see
   /// smooth_skeleton). 0 keeps one node per section, as the paper does.
   double smooth_spacing = 0.0;

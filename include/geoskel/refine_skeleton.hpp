@@ -1,8 +1,10 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "geoskel/neighborhood_graph.hpp"
 #include "geoskel/skeleton.hpp"
 
 namespace geoskel {
@@ -29,6 +31,21 @@ std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton);
 /// of the branch. Those sections are the shrinking rings of the cap, past the centre of the cap
 /// where the medial axis ends. Returns the old-to-new node map, as prune_spurs does.
 std::vector<std::int32_t> trim_tip_caps(Skeleton& skeleton, double ratio);
+
+/// Removes the leaf branches that are fronts stopped by a hole in the surface (a missing patch,
+/// a side the scanner never saw): the level sets split around the hole and grow back together
+/// beyond it, and cut open into a tree one side ends in a short leaf branch whose points touch
+/// the surface of nodes farther along the tree than that branch is long. A leaf branch (tip up
+/// to its branch node) is removed when it is at most 8 radii r of its branch node long and at
+/// least 1 % (and 8) of the graph edges from the points of its tip half reach nodes that lie
+/// between its length + 2 r and twice that along the tree and that go on for 2 r or more
+/// beyond (where the other side ends too, two fronts of a loop met head on, and that stays).
+/// Only where the graph resolves the tube (mean edge at most r / 4): in a sparse scan edges
+/// jump between neighbouring twigs. `vertex_node` is the node of every graph vertex (-1 for
+/// none), as PointLabels::node in the graph's order. Returns the old-to-new node map, as
+/// prune_spurs does.
+std::vector<std::int32_t> drop_hole_tips(Skeleton& skeleton, const NeighborhoodGraph& graph,
+                                         std::span<const std::int32_t> vertex_node);
 
 /// Reorders the nodes so that every parent comes before its children (breadth first from the
 /// roots, roots and children in their old order). Returns, per old node, its new index.

@@ -380,8 +380,15 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
   const std::vector<std::int32_t> section_node(
       remap.begin(), remap.begin() + static_cast<std::ptrdiff_t>(section_count));
   const std::vector<std::int32_t> component_node = root_per_component(skeleton, components.count());
-  const PointLabels labels =
+  PointLabels labels =
       detail::label_points(field, components, levels, sections, section_node, component_node);
+  // With --keep-loops the facing tips are where loops close, and the loops are kept instead.
+  if (params.drop_hole_tips && !params.keep_loops) {
+    const std::vector<std::int32_t> dropped = drop_hole_tips(skeleton, graph, labels.node);
+    for (std::int32_t& node : labels.node) {
+      if (node >= 0) node = dropped[static_cast<std::size_t>(node)];
+    }
+  }
   clock.done("labels");
   // After refine, so that pruning, branch placement and smoothing only ever see a tree.
   if (params.keep_loops) {
