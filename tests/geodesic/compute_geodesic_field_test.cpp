@@ -11,37 +11,15 @@
 #include "geoskel/geodesic_field.hpp"
 #include "geoskel/neighborhood_graph.hpp"
 #include "geoskel/point_cloud.hpp"
+#include "support/graph_from_edges.hpp"
 
 namespace geoskel {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct Edge {
-  std::uint32_t a;
-  std::uint32_t b;
-  float length;
-};
-
-/// A symmetric CSR graph with sorted rows from an undirected edge list.
-NeighborhoodGraph graph_from_edges(std::size_t vertex_count, const std::vector<Edge>& edges) {
-  std::vector<std::vector<std::pair<std::uint32_t, float>>> rows(vertex_count);
-  for (const Edge& e : edges) {
-    rows[e.a].emplace_back(e.b, e.length);
-    rows[e.b].emplace_back(e.a, e.length);
-  }
-  NeighborhoodGraph g;
-  g.offsets.push_back(0);
-  for (auto& row : rows) {
-    std::sort(row.begin(), row.end());
-    for (const auto& [t, l] : row) {
-      g.targets.push_back(t);
-      g.lengths.push_back(l);
-    }
-    g.offsets.push_back(static_cast<std::uint32_t>(g.targets.size()));
-  }
-  return g;
-}
+using Edge = test::WeightedEdge;
+using test::graph_from_edges;
 
 PointCloud random_cloud(std::size_t count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);

@@ -1,8 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <algorithm>
-
 #include "geoskel/refine_skeleton.hpp"
+#include "support/graph_from_edges.hpp"
 
 namespace geoskel {
 namespace {
@@ -13,8 +12,7 @@ namespace {
 struct Scene {
   Skeleton skeleton;
   std::vector<std::int32_t> vertex_node;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-  std::vector<float> lengths;
+  std::vector<test::WeightedEdge> edges;
 };
 
 constexpr std::uint32_t kPerNode = 5;
@@ -24,8 +22,7 @@ std::uint32_t vertex(std::int32_t node, std::uint32_t k) {
 }
 
 void link(Scene& s, std::uint32_t a, std::uint32_t b, float length) {
-  s.edges.emplace_back(a, b);
-  s.lengths.push_back(length);
+  s.edges.push_back({a, b, length});
 }
 
 Scene two_chains(float edge_length, int last_b = 13) {
@@ -61,23 +58,7 @@ void touch_across(Scene& s, float edge_length) {
 }
 
 NeighborhoodGraph graph_of(const Scene& s) {
-  const std::size_t count = s.vertex_node.size();
-  std::vector<std::vector<std::pair<std::uint32_t, float>>> rows(count);
-  for (std::size_t e = 0; e < s.edges.size(); ++e) {
-    rows[s.edges[e].first].emplace_back(s.edges[e].second, s.lengths[e]);
-    rows[s.edges[e].second].emplace_back(s.edges[e].first, s.lengths[e]);
-  }
-  NeighborhoodGraph g;
-  g.offsets.push_back(0);
-  for (auto& row : rows) {
-    std::sort(row.begin(), row.end());
-    for (const auto& [t, l] : row) {
-      g.targets.push_back(t);
-      g.lengths.push_back(l);
-    }
-    g.offsets.push_back(static_cast<std::uint32_t>(g.targets.size()));
-  }
-  return g;
+  return test::graph_from_edges(s.vertex_node.size(), s.edges);
 }
 
 TEST(DropHoleTips, ATipWhoseEndTouchesTheOtherSideIsRemoved) {
