@@ -111,7 +111,7 @@ LevelSets extract_level_sets(const NeighborhoodGraph& graph, const GeodesicField
                            sets.values.data() + sets.component_first_level[c + 1]};
   };
 
-  // Grouped by level in one parallel pass, in (lower, upper) order inside each level.
+  // Grouped by level in parallel, in (lower, upper) order inside each level.
   std::vector<std::uint64_t> offsets;
   const std::uint64_t total = detail::bucket_in_order(
       vertex_count, sets.values.size(),

@@ -36,8 +36,11 @@ std::vector<std::uint64_t> morton_codes(std::span<const Vec3> points) {
   constexpr double kLastCell = static_cast<double>((1u << kMortonBits) - 1);
   const double extent = std::max({high.x - low.x, high.y - low.y, high.z - low.z});
   const double scale = extent > 0.0 ? kLastCell / extent : 0.0;
+  // Written out rather than std::clamp so that a NaN (a cloud nobody validated) lands in cell
+  // 0 instead of reaching the float-to-integer cast.
   auto cell = [&](double value, double origin) {
-    return static_cast<std::uint64_t>(std::clamp((value - origin) * scale, 0.0, kLastCell));
+    const double t = (value - origin) * scale;
+    return t > 0.0 ? static_cast<std::uint64_t>(std::min(t, kLastCell)) : std::uint64_t{0};
   };
   std::vector<std::uint64_t> codes(count);
   const auto signed_count = static_cast<std::int64_t>(count);
