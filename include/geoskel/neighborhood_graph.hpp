@@ -29,8 +29,9 @@ struct NeighborhoodGraph {
 /// Builds N(X, n). With neighbor_count == 0, chooses n: the smallest n from
 /// min_neighbor_count up to max_neighbor_count (both clamped to size - 1) that reaches the
 /// fewest connected components that max_neighbor_count reaches (a cloud that is connected at
-/// the floor gets the floor; one connected only at 14 gets 14). Uses one k-d tree, queried in
-/// parallel; the result does not depend on the thread count. Throws Error(kBadGeometry) with fewer
+/// the floor gets the floor; one connected only at 14 gets 14). Uses one octree of the points'
+/// Morton order, queried a leaf at a time in parallel; the result does not depend on the
+/// thread count. Throws Error(kBadGeometry) with fewer
 /// than neighbor_count + 1 points.
 ///
 /// With max_edge_ratio > 0, an edge longer than max_edge_ratio times the n-th neighbour distance

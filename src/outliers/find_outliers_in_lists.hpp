@@ -1,7 +1,7 @@
 #pragma once
 
-// The outlier test on nearest-neighbour lists already found, so that the pipeline queries the
-// k-d tree once for the test and the neighborhood graph.
+// The outlier test on nearest-neighbour lists already found, so that the pipeline finds the
+// nearest neighbours once for the test and the neighborhood graph.
 
 #include <vector>
 
