@@ -107,7 +107,9 @@ void distances_within(const Skeleton& skeleton, const detail::SkeletonChildren& 
   queue.emplace(0.0, from);
   const auto mark = static_cast<std::int64_t>(from);
   while (!queue.empty()) {
-    const auto [d, u] = queue.top();
+    // Not a structured binding: the lambda below captures them, which clang 14 refuses.
+    const double d = queue.top().first;
+    const std::size_t u = queue.top().second;
     queue.pop();
     if (stamp[u] == mark) continue;
     stamp[u] = mark;
