@@ -210,7 +210,6 @@ NearestNeighborLists find_nearest_neighbors_of(const MortonOctree& tree,
   {
     LeafSearch search;
     std::vector<std::uint32_t> slots;
-    std::vector<std::uint32_t> rows;
 #pragma omp for schedule(dynamic, 16)
     for (std::int64_t g = 0; g < group_count; ++g) {
       const auto group = static_cast<std::size_t>(g);
