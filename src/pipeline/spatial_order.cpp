@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
+
+#include "detail/parallel_buckets.hpp"
 
 namespace geoskel::detail {
 namespace {
@@ -62,19 +65,22 @@ std::vector<std::uint32_t> order_by_code(const std::vector<std::uint64_t>& codes
     for (std::size_t k = 0; k < count; ++k) order[k] = static_cast<std::uint32_t>(k);
     return order;
   }
-  // One counting pass on the top bits deals the (code, index) pairs into buckets, in index
-  // order; the buckets are then sorted on their own, in parallel. Pairs are distinct, so the
-  // order is the same as one sort of all of them, whatever the number of threads.
+  // The (code, index) pairs are dealt into buckets by the code's top bits, and the buckets
+  // are then sorted on their own, in parallel. Pairs are distinct, so the order is the same
+  // as one sort of all of them, whatever the number of threads.
   constexpr int kShift = 3 * kMortonBits - kBucketBits;
-  std::vector<std::size_t> start((std::size_t{1} << kBucketBits) + 1, 0);
-  for (std::uint64_t code : codes) ++start[(code >> kShift) + 1];
-  for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(count);
-  {
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < count; ++i)
-      keyed[fill[codes[i] >> kShift]++] = {codes[i], static_cast<std::uint32_t>(i)};
-  }
+  std::vector<std::uint64_t> start;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+  bucket_in_order(
+      count, std::size_t{1} << kBucketBits,
+      [&](std::size_t begin, std::size_t end, const auto& emit) {
+        for (std::size_t i = begin; i < end; ++i) {
+          emit(static_cast<std::size_t>(codes[i] >> kShift), [&, i] {
+            return std::pair{codes[i], static_cast<std::uint32_t>(i)};
+          });
+        }
+      },
+      start, keyed, std::numeric_limits<std::uint64_t>::max());
   const auto bucket_count = static_cast<std::int64_t>(start.size() - 1);
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::int64_t b = 0; b < bucket_count; ++b) {
