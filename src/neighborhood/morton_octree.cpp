@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "detail/spatial_order.hpp"
 
@@ -112,11 +113,14 @@ void compute_boxes(MortonOctree& tree) {
 
 MortonOctree build_morton_octree(std::span<const Vec3> points, std::size_t leaf_size) {
   MortonOctree tree;
-  std::vector<std::uint64_t> codes = morton_codes(points);
-  tree.order = order_by_code(codes);
-  std::vector<std::uint64_t> sorted_codes(codes.size());
-  for (std::size_t k = 0; k < codes.size(); ++k) sorted_codes[k] = codes[tree.order[k]];
-  codes = {};
+  std::vector<std::uint64_t> sorted_codes = morton_codes(points);
+  tree.order = order_by_code(sorted_codes);
+  // The pipeline's points are along the curve already; only other callers' codes move.
+  if (!std::is_sorted(sorted_codes.begin(), sorted_codes.end())) {
+    std::vector<std::uint64_t> moved(sorted_codes.size());
+    for (std::size_t k = 0; k < moved.size(); ++k) moved[k] = sorted_codes[tree.order[k]];
+    sorted_codes = std::move(moved);
+  }
   centre_coordinates(points, tree);
   MortonOctree::Node root;
   root.end = static_cast<std::uint32_t>(points.size());
