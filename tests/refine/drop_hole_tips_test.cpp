@@ -61,6 +61,13 @@ NeighborhoodGraph graph_of(const Scene& s) {
   return test::graph_from_edges(s.vertex_node.size(), s.edges);
 }
 
+/// How many nodes drop_hole_tips removes from the scene.
+std::size_t nodes_dropped(Scene& s) {
+  const std::size_t before = s.skeleton.size();
+  drop_hole_tips(s.skeleton, graph_of(s), s.vertex_node);
+  return before - s.skeleton.size();
+}
+
 TEST(DropHoleTips, ATipWhoseEndTouchesTheOtherSideIsRemoved) {
   Scene s = two_chains(0.1F);
   touch_across(s, 0.1F);
@@ -75,33 +82,26 @@ TEST(DropHoleTips, ATipWhoseEndTouchesTheOtherSideIsRemoved) {
 
 TEST(DropHoleTips, FreeTipsStay) {
   Scene s = two_chains(0.1F);
-  const std::size_t before = s.skeleton.size();
-  drop_hole_tips(s.skeleton, graph_of(s), s.vertex_node);
-  EXPECT_EQ(s.skeleton.size(), before);
+  EXPECT_EQ(nodes_dropped(s), 0u);
 }
 
 TEST(DropHoleTips, ATouchAlongTheBaseOrThroughLongEdgesSaysNothing) {
   // Edges half a radius long: a sparse scan, where edges jump between neighbouring twigs.
   Scene sparse = two_chains(0.5F);
   touch_across(sparse, 0.5F);
-  const std::size_t before = sparse.skeleton.size();
-  drop_hole_tips(sparse.skeleton, graph_of(sparse), sparse.vertex_node);
-  EXPECT_EQ(sparse.skeleton.size(), before);
+  EXPECT_EQ(nodes_dropped(sparse), 0u);
   // A touch at the base of the fork only (A's first node against B's first): twigs of one
   // fork, not a hole.
   Scene fork = two_chains(0.1F);
   for (std::uint32_t k = 0; k < kPerNode; ++k) link(fork, vertex(4, k), vertex(8, k), 0.1F);
-  drop_hole_tips(fork.skeleton, graph_of(fork), fork.vertex_node);
-  EXPECT_EQ(fork.skeleton.size(), before);
+  EXPECT_EQ(nodes_dropped(fork), 0u);
 }
 
 TEST(DropHoleTips, FrontsMeetingHeadOnStay) {
   // B ends where A's end touches it: two fronts of a loop (a torus cut open), not a hole.
   Scene s = two_chains(0.1F, 7);
   touch_across(s, 0.1F);
-  const std::size_t before = s.skeleton.size();
-  drop_hole_tips(s.skeleton, graph_of(s), s.vertex_node);
-  EXPECT_EQ(s.skeleton.size(), before);
+  EXPECT_EQ(nodes_dropped(s), 0u);
 }
 
 TEST(DropHoleTips, MismatchedLabelsChangeNothing) {
