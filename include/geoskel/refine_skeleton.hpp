@@ -22,8 +22,11 @@ std::vector<std::int32_t> prune_spurs(Skeleton& skeleton, double spur_length);
 /// late). Branch nodes closer to each other than 1.5 times the radius between them are first merged
 /// into one; then each is moved to the least-squares meeting point of straight fits of its
 /// child branches and of its parent branch beyond the merged zone, and the nodes of merged
-/// sections between that point and the split are removed. Returns the old-to-new node map,
-/// as prune_spurs does.
+/// sections between that point and the split are removed. Where the split came early (a child
+/// pointing back towards the source is reached from the parent's surface before the junction),
+/// the node moves forward instead, onto the junction inside the child that continues the
+/// parent, and the parent's sections that bulge towards the early child are removed. Returns
+/// the old-to-new node map, as prune_spurs does.
 std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton);
 
 /// Removes the nodes of closed end caps: at every tip (and at a root with one child), the run

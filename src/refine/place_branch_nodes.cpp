@@ -3,8 +3,10 @@
 // (the paper's open problem) and the sections before it are merged rings whose centroids sit in
 // the crotch, outside the shape. Here every branch node is moved to the least-squares meeting
 // point of straight fits of its parent branch and of its child branches, and the merged nodes
-// between that point and the split are dropped. Close cascades of branch nodes (a three-way
-// split resolved over two levels) are first collapsed into one.
+// between that point and the split are dropped. A child that points back towards the source
+// (a twig leaning up, the source at the top of the trunk) is split off early instead, before
+// the fronts reach the junction: there the node moves forward onto the junction. Close cascades
+// of branch nodes (a three-way split resolved over two levels) are first collapsed into one.
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -138,6 +140,7 @@ std::vector<bool> collapse_cascades(Skeleton& skeleton, double factor) {
 
 /// A child branch's straight start: its line and radius, and how long the branch runs on.
 struct ChildFit {
+  std::uint32_t first = 0;  // the child node the branch starts with
   Line line;
   double radius = 0.0;
   double length = 0.0;
@@ -178,6 +181,7 @@ std::vector<ChildFit> fit_children(const Skeleton& skeleton, const detail::Skele
   for (std::uint32_t child : kids.of(branch)) {
     const std::vector<std::size_t> whole = child_run(skeleton, kids, branch, child, 1e300);
     ChildFit fit;
+    fit.first = child;
     fit.radius = median_radius(skeleton, whole);
     fit.length = run_length(skeleton, branch, whole);
     const std::vector<std::size_t> start = leading_nodes(skeleton, whole, 4.0 * fit.radius);
@@ -195,6 +199,62 @@ std::vector<ChildFit> fit_children(const Skeleton& skeleton, const detail::Skele
   while (real < fits.size() && fits[real].length >= 2.0 * fits[real].radius) ++real;
   if (real >= 2) fits.resize(real);
   return fits;
+}
+
+/// Drops the parent nodes next to the branch node that lie less than `reach` before the junction
+/// along the parent's direction (the merged zone); returns the first parent node kept.
+std::size_t drop_merged_parent_nodes(const Skeleton& skeleton, std::size_t branch,
+                                     const std::vector<std::size_t>& chain, const Vec3& junction,
+                                     const Vec3& direction, double reach, std::vector<bool>& keep) {
+  std::size_t first_kept = branch;
+  for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+    if (dot(junction - skeleton.nodes[chain[k]].position, direction) >= reach) break;
+    keep[chain[k]] = false;
+    first_kept = chain[k + 1];
+  }
+  return first_kept;
+}
+
+// A child branch continues its parent when their directions are closer than this (about 45
+// degrees).
+constexpr double kContinuationCos = 0.7;
+
+/// The early split: a child branch that points back towards the source is reached from the
+/// parent's surface before the fronts pass the junction, so the section splits ahead of the
+/// junction and the merged sections before it bulge towards that child. The branch node moves
+/// forward onto the junction, the continuing child's nodes before the junction go, and so do
+/// the parent's bulging nodes: those within the reach of the other children's footprint on the
+/// parent's surface. False when no child continues the parent, where forward is not along it.
+bool move_forward(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
+                  const std::vector<ChildFit>& children, std::size_t branch, const Vec3& junction,
+                  const Line& parent, const std::vector<std::size_t>& chain,
+                  const std::vector<std::size_t>& beyond, std::vector<bool>& keep,
+                  std::size_t& first_kept) {
+  const ChildFit* continuation = nullptr;
+  for (const ChildFit& child : children) {
+    if (dot(child.line.direction, parent.direction) < kContinuationCos) continue;
+    if (continuation == nullptr || child.radius > continuation->radius) continuation = &child;
+  }
+  if (continuation == nullptr) return false;
+  const double parent_radius = median_radius(skeleton, beyond);
+  double reach = 0.0;
+  for (const ChildFit& child : children) {
+    if (&child == continuation) continue;
+    // The child leaves the parent's surface parent_radius / sin(phi) along its axis, phi its
+    // angle to the way back, and its own surface reaches radius / sin(phi) beyond that.
+    const double cos_phi = std::clamp(-dot(child.line.direction, parent.direction), -1.0, 1.0);
+    const double sin_phi = std::max(std::sqrt(1.0 - cos_phi * cos_phi), 0.2);
+    reach = std::max(reach, (parent_radius * std::max(cos_phi, 0.0) + child.radius) / sin_phi);
+  }
+  const std::vector<std::size_t> run =
+      child_run(skeleton, kids, branch, continuation->first, 1e300);
+  for (std::size_t k = 0; k + 1 < run.size(); ++k) {
+    if (dot(skeleton.nodes[run[k]].position - junction, parent.direction) > 0.0) break;
+    keep[run[k]] = false;
+  }
+  first_kept = drop_merged_parent_nodes(skeleton, branch, chain, junction, parent.direction,
+                                        std::min(reach, 2.0 * parent_radius), keep);
+  return true;
 }
 
 /// Moves one branch node to where its branches meet and marks the merged nodes before it.
@@ -240,17 +300,15 @@ void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::si
   lines.push_back(parent);
   Vec3 junction;
   if (!meeting_point(lines, junction)) return;
-  // Only ever move back along the parent, and no farther than the merged zone.
+  if (distance(junction, skeleton.nodes[branch].position) > 2.0 * crotch + arm_radius) return;
   const double back = dot(skeleton.nodes[branch].position - junction, parent.direction);
-  if (back < 0.0 ||
-      distance(junction, skeleton.nodes[branch].position) > 2.0 * crotch + arm_radius) {
-    return;
-  }
   std::size_t first_kept = branch;
-  for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
-    if (dot(skeleton.nodes[chain[k]].position - junction, parent.direction) <= 0.0) break;
-    keep[chain[k]] = false;
-    first_kept = chain[k + 1];
+  if (back >= 0.0) {
+    first_kept =
+        drop_merged_parent_nodes(skeleton, branch, chain, junction, parent.direction, 0.0, keep);
+  } else if (!move_forward(skeleton, kids, children, branch, junction, parent, chain, beyond, keep,
+                           first_kept)) {
+    return;
   }
   skeleton.nodes[branch].position = junction;
   if (first_kept != branch) skeleton.nodes[branch].radius = skeleton.nodes[first_kept].radius;

@@ -1,0 +1,166 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "geoskel/refine_skeleton.hpp"
+#include "geoskel/skeleton.hpp"
+
+namespace geoskel {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Appends nodes at `from + direction * (step * 1..count)`, chained from `parent`; returns the
+/// last node's index.
+std::int32_t append_run(Skeleton& s, std::int32_t parent, Vec3 from, Vec3 direction, double step,
+                        int count, double radius) {
+  for (int i = 1; i <= count; ++i) {
+    SkeletonNode n;
+    n.position = from + direction * (step * i);
+    n.parent = parent;
+    n.radius = radius;
+    s.nodes.push_back(n);
+    parent = static_cast<std::int32_t>(s.nodes.size() - 1);
+  }
+  return parent;
+}
+
+std::int32_t append_node(Skeleton& s, std::int32_t parent, Vec3 position, double radius) {
+  SkeletonNode n;
+  n.position = position;
+  n.parent = parent;
+  n.radius = radius;
+  s.nodes.push_back(n);
+  return static_cast<std::int32_t>(s.nodes.size() - 1);
+}
+
+std::vector<std::size_t> branch_nodes(const Skeleton& s) {
+  std::vector<int> children(s.size(), 0);
+  for (const SkeletonNode& n : s.nodes) {
+    if (n.parent >= 0) ++children[static_cast<std::size_t>(n.parent)];
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (children[i] >= 2) out.push_back(i);
+  }
+  return out;
+}
+
+double distance_to_z_axis(Vec3 p) { return std::hypot(p.x, p.y); }
+
+/// A symmetric Y of radius 1 whose level sets (from the stem's base) split late: the stem runs
+/// up the z axis to the true junction at z = 0, merged sections go on up to the split at
+/// z = 1.5, and the arms leave the junction at +-45 degrees.
+Skeleton late_split_y() {
+  Skeleton s;
+  std::int32_t at = append_node(s, -1, {0, 0, -8}, 1.0);
+  at = append_run(s, at, {0, 0, -8}, {0, 0, 1}, 0.25, 32, 1.0);  // up to the junction
+  at = append_run(s, at, {0, 0, 0}, {0, 0, 1}, 0.25, 6, 1.6);    // merged rings to z = 1.5
+  const double c = std::cos(kPi / 4);
+  for (const double side : {-1.0, 1.0}) {
+    const Vec3 direction{side * c, 0, c};
+    // Each arm's first section past the crotch, then the arm straight on.
+    append_run(s, at, direction * 2.0, direction, 0.25, 24, 1.0);
+  }
+  return s;
+}
+
+TEST(PlaceBranchNodes, LateSplitMovesBackToTheJunction) {
+  Skeleton s = late_split_y();
+  place_branch_nodes(s);
+  const std::vector<std::size_t> branches = branch_nodes(s);
+  ASSERT_EQ(branches.size(), 1u);
+  const Vec3 junction = s.nodes[branches[0]].position;
+  EXPECT_LT(norm(junction), 0.3) << junction.x << " " << junction.y << " " << junction.z;
+  // The merged rings are gone: no node of the stem lies between the junction and the split.
+  for (const SkeletonNode& n : s.nodes) {
+    if (distance_to_z_axis(n.position) < 0.1 && n.position.z > 0.3) {
+      ADD_FAILURE() << "merged node left at z = " << n.position.z;
+    }
+  }
+}
+
+/// A trunk of radius 1 down the z axis from its top at z = 10 (where the source is) and a twig
+/// of radius 0.25 from the junction at z = 5, leaning 50 degrees from the trunk's upward axis.
+/// The twig is reached from the trunk's surface before the fronts get to the junction: the
+/// level set splits at z = 5.8, off the axis towards the twig, and the sections above that
+/// bulge towards the twig's footprint.
+Skeleton early_split_twig() {
+  const double tilt = 50.0 * kPi / 180.0;
+  const Vec3 twig{std::sin(tilt), 0, std::cos(tilt)};
+  Skeleton s;
+  std::int32_t at = append_node(s, -1, {0, 0, 10}, 1.0);
+  at = append_run(s, at, {0, 0, 10}, {0, 0, -1}, 0.08, 50, 1.0);  // down to z = 6
+  // The bulge: sections that hold a ring of the trunk and the twig's footprint.
+  for (int i = 1; i <= 3; ++i) {
+    at = append_node(s, at, {0.15 * i, 0, 6.0 - 0.07 * i}, 1.0 + 0.1 * i);
+  }
+  const std::int32_t split = at;  // at (0.45, 0, 5.79)
+  // The trunk below, from the section just below the split.
+  append_run(s, split, {0, 0, 5.8}, {0, 0, -1}, 0.08, 70, 1.0);
+  // The twig, from its first section clear of the trunk.
+  append_run(s, split, Vec3{0, 0, 5} + twig * 1.5, twig, 0.08, 50, 0.25);
+  return s;
+}
+
+TEST(PlaceBranchNodes, EarlySplitMovesForwardOntoTheJunction) {
+  Skeleton s = early_split_twig();
+  place_branch_nodes(s);
+  const std::vector<std::size_t> branches = branch_nodes(s);
+  ASSERT_EQ(branches.size(), 1u);
+  const Vec3 junction = s.nodes[branches[0]].position;
+  EXPECT_LT(distance(junction, {0, 0, 5}), 0.2)
+      << junction.x << " " << junction.y << " " << junction.z;
+  // Neither the bulge nor the trunk's sections above the junction are left: every node is on
+  // the trunk's axis or on the twig's.
+  const double tilt = 50.0 * kPi / 180.0;
+  const Vec3 twig{std::sin(tilt), 0, std::cos(tilt)};
+  for (const SkeletonNode& n : s.nodes) {
+    const Vec3 off = n.position - Vec3{0, 0, 5};
+    const double to_twig = norm(off - twig * dot(off, twig));
+    EXPECT_TRUE(distance_to_z_axis(n.position) < 0.05 || to_twig < 0.05)
+        << "node off both axes at " << n.position.x << " " << n.position.y << " " << n.position.z;
+  }
+  EXPECT_EQ(count_endpoints(s), 3u);
+}
+
+TEST(PlaceBranchNodes, EarlySplitWithoutAContinuingChildStays) {
+  // A Y whose two arms both leave backwards cannot have split early along its stem: the
+  // meeting point ahead of the split is not trusted and nothing moves.
+  Skeleton s;
+  std::int32_t at = append_node(s, -1, {0, 0, -8}, 1.0);
+  at = append_run(s, at, {0, 0, -8}, {0, 0, 1}, 0.25, 32, 1.0);
+  const double c = std::cos(kPi / 4);
+  for (const double side : {-1.0, 1.0}) {
+    const Vec3 direction{side * c, 0, -c};
+    append_run(s, at, Vec3{0, 0, 1} + direction * 1.5, direction, 0.25, 24, 1.0);
+  }
+  const Skeleton before = s;
+  place_branch_nodes(s);
+  ASSERT_EQ(s.size(), before.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_EQ(s.nodes[i].position, before.nodes[i].position);
+  }
+}
+
+TEST(PlaceBranchNodes, CloseCascadeBecomesOneBranchNode) {
+  // A three-way split seen over two levels 0.5 r apart: one branch node with three children.
+  Skeleton s;
+  std::int32_t at = append_node(s, -1, {0, 0, -8}, 1.0);
+  at = append_run(s, at, {0, 0, -8}, {0, 0, 1}, 0.25, 32, 1.0);
+  const std::int32_t first = at;
+  const double c = std::cos(kPi / 4);
+  append_run(s, first, Vec3{0, 0, 0} + Vec3{-c, 0, c} * 1.5, {-c, 0, c}, 0.25, 24, 1.0);
+  const std::int32_t second = append_run(s, first, {0, 0, 0}, {0, 0, 1}, 0.25, 2, 1.0);
+  append_run(s, second, Vec3{0, 0, 0} + Vec3{c, 0, c} * 1.5, {c, 0, c}, 0.25, 24, 1.0);
+  append_run(s, second, {0, 0, 1.5}, {0, 0, 1}, 0.25, 24, 1.0);
+  place_branch_nodes(s);
+  const std::vector<std::size_t> branches = branch_nodes(s);
+  ASSERT_EQ(branches.size(), 1u);
+  EXPECT_EQ(count_endpoints(s), 4u);
+}
+
+}  // namespace
+}  // namespace geoskel
