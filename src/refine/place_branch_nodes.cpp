@@ -201,14 +201,60 @@ std::vector<ChildFit> fit_children(const Skeleton& skeleton, const detail::Skele
   return fits;
 }
 
-/// Drops the parent nodes next to the branch node that lie less than `reach` before the junction
-/// along the parent's direction (the merged zone); returns the first parent node kept.
+// A merged section's ring holds the parent tube and part of a child's: its radius is inflated
+// or its centre pulled off the parent's axis by more than these shares of the parent's radius.
+constexpr double kMergedRadiusRatio = 1.3;
+constexpr double kMergedOffset = 0.5;
+
+/// Distance from `p` to the infinite line.
+double distance_to_line(const Vec3& p, const Line& line) {
+  const Vec3 off = p - line.point;
+  return norm(off - line.direction * dot(off, line.direction));
+}
+
+/// The parent branch's straight stretch beyond the merged zone: nodes from 1.5 crotch along
+/// the chain, over four arm radii, skipping the inflated rings of the merged zone (their jumps
+/// can carry it far down the chain when their centres zig-zag). Nearest the branch first.
+std::vector<std::size_t> parent_window(const Skeleton& skeleton,
+                                       const std::vector<std::size_t>& chain,
+                                       const std::vector<double>& arc, double crotch,
+                                       double arm_radius) {
+  const double tube = median_radius(skeleton, chain);
+  std::vector<std::size_t> window;
+  for (const double from : {1.5 * crotch, crotch}) {
+    for (const bool skip_inflated : {true, false}) {
+      window.clear();
+      double first = -1.0;
+      for (std::size_t k = 0; k < chain.size(); ++k) {
+        if (arc[k] <= from) continue;
+        if (first < 0.0 && skip_inflated &&
+            skeleton.nodes[chain[k]].radius > kMergedRadiusRatio * tube) {
+          continue;
+        }
+        if (first < 0.0) first = arc[k];
+        if (arc[k] >= first + 4.0 * arm_radius && from > crotch) break;
+        window.push_back(chain[k]);
+      }
+      if (window.size() >= 3) return window;
+    }
+  }
+  return window;
+}
+
+/// Drops the parent nodes next to the branch node that belong to the merged zone: up to the
+/// first that lies at least `reach` before the junction along the parent's direction, near the
+/// parent's line and not inflated. Returns the first parent node kept.
 std::size_t drop_merged_parent_nodes(const Skeleton& skeleton, std::size_t branch,
                                      const std::vector<std::size_t>& chain, const Vec3& junction,
-                                     const Vec3& direction, double reach, std::vector<bool>& keep) {
+                                     const Line& parent, double parent_radius, double reach,
+                                     std::vector<bool>& keep) {
   std::size_t first_kept = branch;
   for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
-    if (dot(junction - skeleton.nodes[chain[k]].position, direction) >= reach) break;
+    const SkeletonNode& node = skeleton.nodes[chain[k]];
+    const bool clean = dot(junction - node.position, parent.direction) >= reach &&
+                       distance_to_line(node.position, parent) <= kMergedOffset * parent_radius &&
+                       node.radius <= kMergedRadiusRatio * parent_radius;
+    if (clean) break;
     keep[chain[k]] = false;
     first_kept = chain[k + 1];
   }
@@ -219,45 +265,46 @@ std::size_t drop_merged_parent_nodes(const Skeleton& skeleton, std::size_t branc
 // degrees).
 constexpr double kContinuationCos = 0.7;
 
-/// The early split: a child branch that points back towards the source is reached from the
-/// parent's surface before the fronts pass the junction, so the section splits ahead of the
-/// junction and the merged sections before it bulge towards that child. The branch node moves
-/// forward onto the junction, the continuing child's nodes before the junction go, and so do
-/// the parent's bulging nodes: those within the reach of the other children's footprint on the
-/// parent's surface. False when no child continues the parent, where forward is not along it.
-bool move_forward(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
-                  const std::vector<ChildFit>& children, std::size_t branch, const Vec3& junction,
-                  const Line& parent, const std::vector<std::size_t>& chain,
-                  const std::vector<std::size_t>& beyond, std::vector<bool>& keep,
-                  std::size_t& first_kept) {
+/// How far before the junction the parent's sections can hold the footprint of a child that
+/// points back towards the source (the early split): the child leaves the parent's surface
+/// parent_radius / sin(phi) along its axis, phi its angle to the way back, and its own surface
+/// reaches radius / sin(phi) beyond that. The child that continues the parent has none.
+double early_reach(const std::vector<ChildFit>& children, const Line& parent,
+                   double parent_radius) {
   const ChildFit* continuation = nullptr;
   for (const ChildFit& child : children) {
     if (dot(child.line.direction, parent.direction) < kContinuationCos) continue;
     if (continuation == nullptr || child.radius > continuation->radius) continuation = &child;
   }
-  if (continuation == nullptr) return false;
-  const double parent_radius = median_radius(skeleton, beyond);
   double reach = 0.0;
   for (const ChildFit& child : children) {
     if (&child == continuation) continue;
-    // The child leaves the parent's surface parent_radius / sin(phi) along its axis, phi its
-    // angle to the way back, and its own surface reaches radius / sin(phi) beyond that.
     const double cos_phi = std::clamp(-dot(child.line.direction, parent.direction), -1.0, 1.0);
     const double sin_phi = std::max(std::sqrt(1.0 - cos_phi * cos_phi), 0.2);
     reach = std::max(reach, (parent_radius * std::max(cos_phi, 0.0) + child.radius) / sin_phi);
   }
-  const std::vector<std::size_t> run =
-      child_run(skeleton, kids, branch, continuation->first, 1e300);
-  for (std::size_t k = 0; k + 1 < run.size(); ++k) {
-    if (dot(skeleton.nodes[run[k]].position - junction, parent.direction) > 0.0) break;
-    keep[run[k]] = false;
-  }
-  first_kept = drop_merged_parent_nodes(skeleton, branch, chain, junction, parent.direction,
-                                        std::min(reach, 2.0 * parent_radius), keep);
-  return true;
+  return std::min(reach, 2.0 * parent_radius);
 }
 
-/// Moves one branch node to where its branches meet and marks the merged nodes before it.
+/// Drops each child's leading nodes that lie behind the junction along the child's own line
+/// (sections of the continuing tube before an early split, or merged rings); the last node of
+/// a child's run always stays.
+void drop_children_behind(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
+                          const std::vector<ChildFit>& children, std::size_t branch,
+                          const Vec3& junction, std::vector<bool>& keep) {
+  for (const ChildFit& child : children) {
+    const std::vector<std::size_t> run = child_run(skeleton, kids, branch, child.first, 1e300);
+    for (std::size_t k = 0; k + 1 < run.size(); ++k) {
+      if (dot(skeleton.nodes[run[k]].position - junction, child.line.direction) > 0.0) break;
+      keep[run[k]] = false;
+    }
+  }
+}
+
+/// Moves one branch node to where its branches meet and marks the merged nodes around it. A
+/// split seen late (the usual case) moves back along the parent; one seen early (a child that
+/// points back towards the source is reached from the parent's surface before the fronts pass
+/// the junction, or merged rings whose fitted centres fall short of it) moves forward.
 void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::size_t branch,
                std::vector<bool>& keep) {
   const std::vector<ChildFit> children = fit_children(skeleton, kids, branch);
@@ -279,37 +326,25 @@ void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::si
   std::vector<std::size_t> chain;
   std::vector<double> arc;
   parent_run(skeleton, kids, branch, chain, arc);
-  std::vector<std::size_t> beyond;
-  for (std::size_t k = 0; k < chain.size(); ++k) {
-    if (arc[k] > 1.5 * crotch && arc[k] < 1.5 * crotch + 4.0 * arm_radius) {
-      beyond.push_back(chain[k]);
-    }
-  }
-  if (beyond.size() < 3) {
-    // A short parent branch: whatever lies past the crotch itself.
-    beyond.clear();
-    for (std::size_t k = 0; k < chain.size(); ++k) {
-      if (arc[k] > crotch) beyond.push_back(chain[k]);
-    }
-  }
-  Line parent = fit_line(skeleton, beyond);
+  const std::vector<std::size_t> window = parent_window(skeleton, chain, arc, crotch, arm_radius);
+  Line parent = fit_line(skeleton, window);
   if (!parent.valid) return;
-  if (dot(parent.direction, skeleton.nodes[branch].position - parent.point) < 0) {
-    parent.direction = parent.direction * -1.0;
-  }
+  // Towards the branch node along the chain (the window lists the nodes nearest it first).
+  const Vec3 towards =
+      skeleton.nodes[window.front()].position - skeleton.nodes[window.back()].position;
+  if (dot(parent.direction, towards) < 0) parent.direction = parent.direction * -1.0;
   lines.push_back(parent);
   Vec3 junction;
   if (!meeting_point(lines, junction)) return;
   if (distance(junction, skeleton.nodes[branch].position) > 2.0 * crotch + arm_radius) return;
-  const double back = dot(skeleton.nodes[branch].position - junction, parent.direction);
-  std::size_t first_kept = branch;
-  if (back >= 0.0) {
-    first_kept =
-        drop_merged_parent_nodes(skeleton, branch, chain, junction, parent.direction, 0.0, keep);
-  } else if (!move_forward(skeleton, kids, children, branch, junction, parent, chain, beyond, keep,
-                           first_kept)) {
-    return;
+  const double parent_radius = median_radius(skeleton, window);
+  double reach = 0.0;
+  if (dot(skeleton.nodes[branch].position - junction, parent.direction) < 0.0) {
+    reach = early_reach(children, parent, parent_radius);
+    drop_children_behind(skeleton, kids, children, branch, junction, keep);
   }
+  const std::size_t first_kept = drop_merged_parent_nodes(skeleton, branch, chain, junction, parent,
+                                                          parent_radius, reach, keep);
   skeleton.nodes[branch].position = junction;
   if (first_kept != branch) skeleton.nodes[branch].radius = skeleton.nodes[first_kept].radius;
 }

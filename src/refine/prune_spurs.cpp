@@ -3,7 +3,9 @@
 
 #include <algorithm>
 
+#include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
+#include "refine/skeleton_children.hpp"
 
 namespace geoskel {
 namespace {
@@ -49,20 +51,61 @@ double reference_radius(const Skeleton& skeleton, std::size_t branch) {
   }
   const double own = skeleton.nodes[branch].radius;
   if (radii.empty()) return own;
-  const auto middle = radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2);
-  std::nth_element(radii.begin(), middle, radii.end());
-  return std::min(own, *middle);
+  return std::min(own, detail::upper_median_in_place(radii));
+}
+
+/// The median radius of the nodes from `first` down to the next branch node or tip.
+double run_radius(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
+                  std::size_t first) {
+  std::vector<double> radii;
+  for (std::size_t at = first;; at = kids.of(at)[0]) {
+    radii.push_back(skeleton.nodes[at].radius);
+    if (kids.count(at) != 1) break;
+  }
+  return detail::upper_median_in_place(radii);
+}
+
+/// The median radius of the nodes above `branch`, up to the previous branch node or root.
+double parent_run_radius(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
+                         std::size_t branch) {
+  std::vector<double> radii;
+  for (std::int32_t at = skeleton.nodes[branch].parent; at >= 0;
+       at = skeleton.nodes[static_cast<std::size_t>(at)].parent) {
+    radii.push_back(skeleton.nodes[static_cast<std::size_t>(at)].radius);
+    if (kids.count(static_cast<std::size_t>(at)) != 1) break;
+  }
+  if (radii.empty()) return skeleton.nodes[branch].radius;
+  return detail::upper_median_in_place(radii);
+}
+
+/// reference_radius, capped by the tubes around the junction: a front that came in through a
+/// thin branch reaches a thick tube as a ring that grows around it, and inflates the branch
+/// node and many nodes above it far beyond either tube. The leaf then sits on a tube at most
+/// as thick as its thickest sibling or its parent branch as a whole. Measured on the quality
+/// suite: the trunk+twig shape seen from the twig's tip lost half its trunk as a spur without
+/// this, and branch-node counts of the depth-5 trees under uneven density became exact.
+double leaf_reference_radius(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
+                             std::size_t branch, std::size_t leaf_first) {
+  const double reference = reference_radius(skeleton, branch);
+  double sibling = 0.0;
+  for (const std::uint32_t other : kids.of(branch)) {
+    if (other != leaf_first) sibling = std::max(sibling, run_radius(skeleton, kids, other));
+  }
+  if (sibling <= 0.0) return reference;
+  return std::min(reference, std::max(sibling, parent_run_radius(skeleton, kids, branch)));
 }
 
 /// Marks the spurs of one round; returns whether any was found.
 bool mark_spurs(const Skeleton& skeleton, double spur_length, std::vector<bool>& keep) {
   const std::vector<std::uint32_t> children = child_counts(skeleton);
+  const detail::SkeletonChildren kids(skeleton);
   std::vector<std::vector<LeafChain>> short_leaves(skeleton.size());
   LeafChain chain;
   for (std::size_t tip = 0; tip < skeleton.size(); ++tip) {
     std::size_t branch = 0;
     if (children[tip] != 0 || !leaf_chain_from(tip, skeleton, children, chain, branch)) continue;
-    if (chain.length < spur_length * reference_radius(skeleton, branch)) {
+    const double reference = leaf_reference_radius(skeleton, kids, branch, chain.nodes.back());
+    if (chain.length < spur_length * reference) {
       short_leaves[branch].push_back(chain);
     }
   }

@@ -126,23 +126,41 @@ TEST(PlaceBranchNodes, EarlySplitMovesForwardOntoTheJunction) {
   EXPECT_EQ(count_endpoints(s), 3u);
 }
 
-TEST(PlaceBranchNodes, EarlySplitWithoutAContinuingChildStays) {
-  // A Y whose two arms both leave backwards cannot have split early along its stem: the
-  // meeting point ahead of the split is not trusted and nothing moves.
+/// A T of radius 1 seen from its stem's base: the stem runs up the z axis to the bar at z = 0.
+/// The last sections before the split hold rings of both arms joined over the bar's top;
+/// their fitted circles are far too large, with centres that fall short of the junction, so
+/// the raw split lies below it.
+Skeleton t_from_its_stem() {
   Skeleton s;
   std::int32_t at = append_node(s, -1, {0, 0, -8}, 1.0);
-  at = append_run(s, at, {0, 0, -8}, {0, 0, 1}, 0.25, 32, 1.0);
-  const double c = std::cos(kPi / 4);
+  at = append_run(s, at, {0, 0, -8}, {0, 0, 1}, 0.25, 28, 1.0);  // up to z = -1
+  for (int i = 1; i <= 5; ++i) at = append_node(s, at, {0, 0, -1.0 + 0.24 * i}, 1.0 + 0.25 * i);
+  at = append_node(s, at, {0, -1.3, -1.7}, 3.3);
+  at = append_node(s, at, {0, 0.2, -2.6}, 3.8);
+  at = append_node(s, at, {0, 0, -2.8}, 4.1);
+  const std::int32_t split = append_node(s, at, {0, -0.5, -2.6}, 4.2);
   for (const double side : {-1.0, 1.0}) {
-    const Vec3 direction{side * c, 0, -c};
-    append_run(s, at, Vec3{0, 0, 1} + direction * 1.5, direction, 0.25, 24, 1.0);
+    append_run(s, split, {side * 2.75, 0, 0}, {side, 0, 0}, 0.25, 24, 1.0);
   }
-  const Skeleton before = s;
+  return s;
+}
+
+TEST(PlaceBranchNodes, SplitShortOfTheJunctionMovesForwardOntoIt) {
+  Skeleton s = t_from_its_stem();
   place_branch_nodes(s);
-  ASSERT_EQ(s.size(), before.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    EXPECT_EQ(s.nodes[i].position, before.nodes[i].position);
+  const std::vector<std::size_t> branches = branch_nodes(s);
+  ASSERT_EQ(branches.size(), 1u);
+  const Vec3 junction = s.nodes[branches[0]].position;
+  EXPECT_LT(norm(junction), 0.2) << junction.x << " " << junction.y << " " << junction.z;
+  // The inflated rings are gone: every node is on the stem's axis or the bar's, with a radius
+  // near the tube's.
+  for (const SkeletonNode& n : s.nodes) {
+    const double to_bar = std::hypot(n.position.y, n.position.z);
+    EXPECT_TRUE(distance_to_z_axis(n.position) < 0.05 || to_bar < 0.05)
+        << "node off both axes at " << n.position.x << " " << n.position.y << " " << n.position.z;
+    EXPECT_LT(n.radius, 1.3);
   }
+  EXPECT_EQ(count_endpoints(s), 3u);
 }
 
 TEST(PlaceBranchNodes, CloseCascadeBecomesOneBranchNode) {

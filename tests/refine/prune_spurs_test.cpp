@@ -101,6 +101,23 @@ TEST(PruneSpurs, AWideMergedBranchNodeDoesNotInflateTheThreshold) {
   EXPECT_EQ(s.size(), 12u);
 }
 
+TEST(PruneSpurs, ARingGrownFromAThinBranchDoesNotInflateTheThreshold) {
+  // A front that comes down a thin branch (radius 0.25) onto a thick tube (radius 1) reaches it
+  // as a ring that grows around it: the last sections and the split are far wider than either
+  // tube. The two halves of the thick tube (lengths 5 and 7) are branches, not spurs.
+  Skeleton s = chain(10, 0.25);
+  for (std::size_t i = 4; i < 10; ++i) s.nodes[i].radius = 0.75 * static_cast<double>(i - 3);
+  // Half up, half down the thick tube, which runs along y through the split at node 9.
+  for (int i = 1; i <= 5; ++i) s.nodes.push_back(node({9.0, 1.0 * i, 0.0}, i == 1 ? 9 : 9 + i - 1));
+  for (int i = 1; i <= 7; ++i) {
+    s.nodes.push_back(node({9.0, -1.0 * i, 0.0}, i == 1 ? 9 : 14 + i - 1));
+  }
+  const std::size_t before = s.size();
+  prune_spurs(s, 2.0);
+  EXPECT_EQ(s.size(), before);
+  EXPECT_EQ(count_endpoints(s), 3u);
+}
+
 TEST(PruneSpurs, ForkOfShortTipsKeepsTheLongest) {
   // Chain 0..5, then two short tips from 5: 6 (length 1.118) and 7 (length 1.281).
   Skeleton s = chain(6);
