@@ -293,7 +293,12 @@ GraphComponents leave_out_stray_components(const PointCloud& input, const Params
 /// The refine stage in order; returns the map from linked nodes to final nodes.
 std::vector<std::int32_t> refine(Skeleton& skeleton, const Params& params) {
   std::vector<std::int32_t> remap = prune_spurs(skeleton, params.spur_length);
-  if (params.place_branch_nodes) remap = compose_node_maps(remap, place_branch_nodes(skeleton));
+  if (params.place_branch_nodes) {
+    remap = compose_node_maps(remap, place_branch_nodes(skeleton));
+    // Placing a branch node shortens the leaves it moves towards: a leaf measured before from a
+    // late split can be a spur from the junction.
+    remap = compose_node_maps(remap, prune_spurs(skeleton, params.spur_length));
+  }
   if (params.cap_radius_ratio > 0.0) {
     remap = compose_node_maps(remap, trim_tip_caps(skeleton, params.cap_radius_ratio));
   }
