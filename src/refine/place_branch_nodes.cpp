@@ -359,7 +359,11 @@ std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton) {
   for (std::size_t b = 0; b < skeleton.size(); ++b) {
     if (kids.count(b) >= 2 && skeleton.nodes[b].parent >= 0) place_one(skeleton, kids, b, keep);
   }
-  return compose_node_maps(remap, keep_nodes(skeleton, keep));
+  remap = compose_node_maps(remap, keep_nodes(skeleton, keep));
+  // Placed junctions can come closer than the raw splits were (two splits of one junction seen
+  // from different sides of a merged zone).
+  return compose_node_maps(remap,
+                           keep_nodes(skeleton, collapse_cascades(skeleton, kCascadeFactor)));
 }
 
 }  // namespace geoskel
