@@ -297,7 +297,7 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
       ->capture_default_str();
   cmd->add_flag("--no-branch-placement", options.no_branch_placement,
                 "Keep branch nodes where the level set splits (the paper), instead of moving "
-                "them back to where the branches meet");
+                "them to where the branches meet");
   cmd->add_flag("--keep-hole-tips", options.keep_hole_tips,
                 "Keep the short leaf branches whose end touches the surface farther along the "
                 "tree (fronts that split around a hole and stopped where they met again), "

@@ -103,7 +103,7 @@ struct Params {
   /// End nodes whose radius is below this share of their branch's radius are end-cap rings and
   /// are removed (see trim_tip_caps); 0 keeps them.
   double cap_radius_ratio = 0.85;
-  /// Move branch nodes back to where the branches meet (see place_branch_nodes); false keeps
+  /// Move branch nodes to where the branches meet (see place_branch_nodes); false keeps
   /// the paper's placement at the first level that splits.
   bool place_branch_nodes = true;
   /// Remove the leaf branches that are fronts stopped by a hole in the surface (see

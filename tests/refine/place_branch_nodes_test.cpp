@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "geoskel/refine_skeleton.hpp"
@@ -50,6 +52,23 @@ std::vector<std::size_t> branch_nodes(const Skeleton& s) {
 
 double distance_to_z_axis(Vec3 p) { return std::hypot(p.x, p.y); }
 
+std::string describe(Vec3 p) {
+  return std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z);
+}
+
+/// Places the branch nodes and returns where the one branch node left is (NaN, and a failed
+/// expectation, when there is not exactly one).
+Vec3 place_and_find_the_junction(Skeleton& s) {
+  place_branch_nodes(s);
+  const std::vector<std::size_t> branches = branch_nodes(s);
+  EXPECT_EQ(branches.size(), 1u);
+  if (branches.size() != 1) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan};
+  }
+  return s.nodes[branches[0]].position;
+}
+
 /// A symmetric Y of radius 1 whose level sets (from the stem's base) split late: the stem runs
 /// up the z axis to the true junction at z = 0, merged sections go on up to the split at
 /// z = 1.5, and the arms leave the junction at +-45 degrees.
@@ -69,11 +88,8 @@ Skeleton late_split_y() {
 
 TEST(PlaceBranchNodes, LateSplitMovesBackToTheJunction) {
   Skeleton s = late_split_y();
-  place_branch_nodes(s);
-  const std::vector<std::size_t> branches = branch_nodes(s);
-  ASSERT_EQ(branches.size(), 1u);
-  const Vec3 junction = s.nodes[branches[0]].position;
-  EXPECT_LT(norm(junction), 0.3) << junction.x << " " << junction.y << " " << junction.z;
+  const Vec3 junction = place_and_find_the_junction(s);
+  EXPECT_LT(norm(junction), 0.3) << describe(junction);
   // The merged rings are gone: no node of the stem lies between the junction and the split.
   for (const SkeletonNode& n : s.nodes) {
     if (distance_to_z_axis(n.position) < 0.1 && n.position.z > 0.3) {
@@ -107,12 +123,8 @@ Skeleton early_split_twig() {
 
 TEST(PlaceBranchNodes, EarlySplitMovesForwardOntoTheJunction) {
   Skeleton s = early_split_twig();
-  place_branch_nodes(s);
-  const std::vector<std::size_t> branches = branch_nodes(s);
-  ASSERT_EQ(branches.size(), 1u);
-  const Vec3 junction = s.nodes[branches[0]].position;
-  EXPECT_LT(distance(junction, {0, 0, 5}), 0.2)
-      << junction.x << " " << junction.y << " " << junction.z;
+  const Vec3 junction = place_and_find_the_junction(s);
+  EXPECT_LT(distance(junction, {0, 0, 5}), 0.2) << describe(junction);
   // Neither the bulge nor the trunk's sections above the junction are left: every node is on
   // the trunk's axis or on the twig's.
   const double tilt = 50.0 * kPi / 180.0;
@@ -121,7 +133,7 @@ TEST(PlaceBranchNodes, EarlySplitMovesForwardOntoTheJunction) {
     const Vec3 off = n.position - Vec3{0, 0, 5};
     const double to_twig = norm(off - twig * dot(off, twig));
     EXPECT_TRUE(distance_to_z_axis(n.position) < 0.05 || to_twig < 0.05)
-        << "node off both axes at " << n.position.x << " " << n.position.y << " " << n.position.z;
+        << "node off both axes at " << describe(n.position);
   }
   EXPECT_EQ(count_endpoints(s), 3u);
 }
@@ -147,17 +159,14 @@ Skeleton t_from_its_stem() {
 
 TEST(PlaceBranchNodes, SplitShortOfTheJunctionMovesForwardOntoIt) {
   Skeleton s = t_from_its_stem();
-  place_branch_nodes(s);
-  const std::vector<std::size_t> branches = branch_nodes(s);
-  ASSERT_EQ(branches.size(), 1u);
-  const Vec3 junction = s.nodes[branches[0]].position;
-  EXPECT_LT(norm(junction), 0.2) << junction.x << " " << junction.y << " " << junction.z;
+  const Vec3 junction = place_and_find_the_junction(s);
+  EXPECT_LT(norm(junction), 0.2) << describe(junction);
   // The inflated rings are gone: every node is on the stem's axis or the bar's, with a radius
   // near the tube's.
   for (const SkeletonNode& n : s.nodes) {
     const double to_bar = std::hypot(n.position.y, n.position.z);
     EXPECT_TRUE(distance_to_z_axis(n.position) < 0.05 || to_bar < 0.05)
-        << "node off both axes at " << n.position.x << " " << n.position.y << " " << n.position.z;
+        << "node off both axes at " << describe(n.position);
     EXPECT_LT(n.radius, 1.3);
   }
   EXPECT_EQ(count_endpoints(s), 3u);
