@@ -214,7 +214,9 @@ double distance_to_line(const Vec3& p, const Line& line) {
 
 /// The parent branch's straight stretch beyond the merged zone: nodes from 1.5 crotch along
 /// the chain, over four arm radii, skipping the inflated rings of the merged zone (their jumps
-/// can carry it far down the chain when their centres zig-zag). Nearest the branch first.
+/// can carry it far down the chain when their centres zig-zag). Where that leaves fewer than
+/// three nodes, all of a short parent past the crotch itself, then without skipping. Nearest
+/// the branch first.
 std::vector<std::size_t> parent_window(const Skeleton& skeleton,
                                        const std::vector<std::size_t>& chain,
                                        const std::vector<double>& arc, double crotch,
