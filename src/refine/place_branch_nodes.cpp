@@ -15,9 +15,14 @@
 #include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
 #include "refine/skeleton_children.hpp"
+#include "refine/skeleton_runs.hpp"
 
 namespace geoskel {
 namespace {
+
+using detail::child_run;
+using detail::median_radius;
+using detail::parent_run;
 
 struct Line {
   Vec3 point;
@@ -46,49 +51,6 @@ Line fit_line(const Skeleton& skeleton, const std::vector<std::size_t>& nodes) {
   line.direction = {axis.x(), axis.y(), axis.z()};
   line.valid = solver.eigenvalues()(2) > 0.0;
   return line;
-}
-
-/// Nodes below `branch` along child `first`, up to `max_length` of curve or the next branch
-/// node or tip.
-std::vector<std::size_t> child_run(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
-                                   std::size_t branch, std::size_t first, double max_length) {
-  std::vector<std::size_t> run;
-  double length = 0.0;
-  std::size_t previous = branch;
-  std::size_t at = first;
-  for (;;) {
-    length += distance(skeleton.nodes[previous].position, skeleton.nodes[at].position);
-    if (length > max_length) break;
-    run.push_back(at);
-    if (kids.count(at) != 1) break;
-    previous = at;
-    at = kids.of(at)[0];
-  }
-  return run;
-}
-
-/// Ancestors of `branch` up to the previous branch node or root (exclusive of `branch`),
-/// nearest first, with their curve distance from it.
-void parent_run(const Skeleton& skeleton, const detail::SkeletonChildren& kids, std::size_t branch,
-                std::vector<std::size_t>& nodes, std::vector<double>& arc) {
-  nodes.clear();
-  arc.clear();
-  double length = 0.0;
-  std::size_t at = branch;
-  while (skeleton.nodes[at].parent >= 0) {
-    const auto up = static_cast<std::size_t>(skeleton.nodes[at].parent);
-    length += distance(skeleton.nodes[at].position, skeleton.nodes[up].position);
-    nodes.push_back(up);
-    arc.push_back(length);
-    if (kids.count(up) != 1) break;
-    at = up;
-  }
-}
-
-double median_radius(const Skeleton& skeleton, const std::vector<std::size_t>& nodes) {
-  std::vector<double> r;
-  for (std::size_t i : nodes) r.push_back(skeleton.nodes[i].radius);
-  return detail::upper_median_in_place(r);
 }
 
 /// Least-squares point nearest to all lines; false when they are (nearly) parallel.
@@ -179,7 +141,7 @@ std::vector<ChildFit> fit_children(const Skeleton& skeleton, const detail::Skele
                                    std::size_t branch) {
   std::vector<ChildFit> fits;
   for (std::uint32_t child : kids.of(branch)) {
-    const std::vector<std::size_t> whole = child_run(skeleton, kids, branch, child, 1e300);
+    const std::vector<std::size_t> whole = child_run(skeleton, kids, branch, child);
     ChildFit fit;
     fit.first = child;
     fit.radius = median_radius(skeleton, whole);
@@ -295,7 +257,7 @@ void drop_children_behind(const Skeleton& skeleton, const detail::SkeletonChildr
                           const std::vector<ChildFit>& children, std::size_t branch,
                           const Vec3& junction, std::vector<bool>& keep) {
   for (const ChildFit& child : children) {
-    const std::vector<std::size_t> run = child_run(skeleton, kids, branch, child.first, 1e300);
+    const std::vector<std::size_t> run = child_run(skeleton, kids, branch, child.first);
     for (std::size_t k = 0; k + 1 < run.size(); ++k) {
       if (dot(skeleton.nodes[run[k]].position - junction, child.line.direction) > 0.0) break;
       keep[run[k]] = false;

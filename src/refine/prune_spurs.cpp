@@ -6,6 +6,7 @@
 #include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
 #include "refine/skeleton_children.hpp"
+#include "refine/skeleton_runs.hpp"
 
 namespace geoskel {
 namespace {
@@ -18,8 +19,7 @@ struct LeafChain {
 /// Walks up from a tip to the first node with two or more children. Returns false when the
 /// walk reaches a root instead: that chain is a whole tree, not a spur.
 bool leaf_chain_from(std::size_t tip, const Skeleton& skeleton,
-                     const std::vector<std::uint32_t>& children, LeafChain& chain,
-                     std::size_t& branch) {
+                     const detail::SkeletonChildren& kids, LeafChain& chain, std::size_t& branch) {
   std::size_t at = tip;
   chain.nodes.assign(1, tip);
   chain.length = 0.0;
@@ -28,7 +28,7 @@ bool leaf_chain_from(std::size_t tip, const Skeleton& skeleton,
     if (parent < 0) return false;
     const auto p = static_cast<std::size_t>(parent);
     chain.length += distance(skeleton.nodes[at].position, skeleton.nodes[p].position);
-    if (children[p] >= 2) {
+    if (kids.count(p) >= 2) {
       branch = p;
       return true;
     }
@@ -54,28 +54,13 @@ double reference_radius(const Skeleton& skeleton, std::size_t branch) {
   return std::min(own, detail::upper_median_in_place(radii));
 }
 
-/// The median radius of the nodes from `first` down to the next branch node or tip.
-double run_radius(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
-                  std::size_t first) {
-  std::vector<double> radii;
-  for (std::size_t at = first;; at = kids.of(at)[0]) {
-    radii.push_back(skeleton.nodes[at].radius);
-    if (kids.count(at) != 1) break;
-  }
-  return detail::upper_median_in_place(radii);
-}
-
 /// The median radius of the nodes above `branch`, up to the previous branch node or root.
 double parent_run_radius(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
                          std::size_t branch) {
-  std::vector<double> radii;
-  for (std::int32_t at = skeleton.nodes[branch].parent; at >= 0;
-       at = skeleton.nodes[static_cast<std::size_t>(at)].parent) {
-    radii.push_back(skeleton.nodes[static_cast<std::size_t>(at)].radius);
-    if (kids.count(static_cast<std::size_t>(at)) != 1) break;
-  }
-  if (radii.empty()) return skeleton.nodes[branch].radius;
-  return detail::upper_median_in_place(radii);
+  std::vector<std::size_t> nodes;
+  std::vector<double> arc;
+  detail::parent_run(skeleton, kids, branch, nodes, arc);
+  return nodes.empty() ? skeleton.nodes[branch].radius : detail::median_radius(skeleton, nodes);
 }
 
 /// reference_radius, capped by the tubes around the junction: a front that came in through a
@@ -89,7 +74,9 @@ double leaf_reference_radius(const Skeleton& skeleton, const detail::SkeletonChi
   const double reference = reference_radius(skeleton, branch);
   double sibling = 0.0;
   for (const std::uint32_t other : kids.of(branch)) {
-    if (other != leaf_first) sibling = std::max(sibling, run_radius(skeleton, kids, other));
+    if (other != leaf_first)
+      sibling = std::max(sibling, detail::median_radius(
+                                      skeleton, detail::child_run(skeleton, kids, branch, other)));
   }
   if (sibling <= 0.0) return reference;
   return std::min(reference, std::max(sibling, parent_run_radius(skeleton, kids, branch)));
@@ -97,13 +84,12 @@ double leaf_reference_radius(const Skeleton& skeleton, const detail::SkeletonChi
 
 /// Marks the spurs of one round; returns whether any was found.
 bool mark_spurs(const Skeleton& skeleton, double spur_length, std::vector<bool>& keep) {
-  const std::vector<std::uint32_t> children = child_counts(skeleton);
   const detail::SkeletonChildren kids(skeleton);
   std::vector<std::vector<LeafChain>> short_leaves(skeleton.size());
   LeafChain chain;
   for (std::size_t tip = 0; tip < skeleton.size(); ++tip) {
     std::size_t branch = 0;
-    if (children[tip] != 0 || !leaf_chain_from(tip, skeleton, children, chain, branch)) continue;
+    if (kids.count(tip) != 0 || !leaf_chain_from(tip, skeleton, kids, chain, branch)) continue;
     const double reference = leaf_reference_radius(skeleton, kids, branch, chain.nodes.back());
     if (chain.length < spur_length * reference) {
       short_leaves[branch].push_back(chain);
@@ -113,7 +99,7 @@ bool mark_spurs(const Skeleton& skeleton, double spur_length, std::vector<bool>&
   for (std::size_t b = 0; b < skeleton.size(); ++b) {
     std::vector<LeafChain>& leaves = short_leaves[b];
     if (leaves.empty()) continue;
-    if (leaves.size() == children[b]) {
+    if (leaves.size() == kids.count(b)) {
       // Every child is a short leaf: keep the longest (the first on ties) as the tip.
       const auto longest = std::max_element(
           leaves.begin(), leaves.end(),
