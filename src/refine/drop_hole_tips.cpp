@@ -11,6 +11,7 @@
 
 #include "geoskel/refine_skeleton.hpp"
 #include "refine/skeleton_children.hpp"
+#include "refine/skeleton_runs.hpp"
 
 namespace geoskel {
 namespace {
@@ -71,32 +72,6 @@ struct NodeVertices {
   }
 };
 
-/// The nodes from a tip up to (not including) its branch node, and that node; empty when the
-/// chain reaches a root first (a component that is one chain has no leaf branch).
-struct LeafBranch {
-  std::vector<std::size_t> chain;
-  std::size_t branch_node = 0;
-  double length = 0.0;
-};
-
-LeafBranch leaf_branch(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
-                       std::size_t tip) {
-  LeafBranch leaf;
-  std::size_t at = tip;
-  for (;;) {
-    leaf.chain.push_back(at);
-    const std::int32_t parent = skeleton.nodes[at].parent;
-    if (parent < 0) return {};
-    const auto up = static_cast<std::size_t>(parent);
-    leaf.length += distance(skeleton.nodes[at].position, skeleton.nodes[up].position);
-    if (kids.count(up) >= 2) {
-      leaf.branch_node = up;
-      return leaf;
-    }
-    at = up;
-  }
-}
-
 /// Distances along the tree from `from` to the nodes within `reach` of it (stamp = from; the
 /// others keep an older stamp), by a Dijkstra over parent and child edges that stops there.
 void distances_within(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
@@ -137,7 +112,7 @@ std::vector<std::int32_t> drop_hole_tips(Skeleton& skeleton, const NeighborhoodG
   std::vector<double> tree_distance(count, 0.0);
   for (std::size_t tip = 0; tip < count; ++tip) {
     if (kids.count(tip) != 0 || skeleton.nodes[tip].parent < 0) continue;
-    const LeafBranch leaf = leaf_branch(skeleton, kids, tip);
+    const detail::LeafBranch leaf = detail::leaf_branch(skeleton, kids, tip);
     if (leaf.chain.empty()) continue;
     const double radius = skeleton.nodes[leaf.branch_node].radius;
     if (!(radius > 0.0) || leaf.length > kMaxTipLength * radius) continue;

@@ -2,6 +2,7 @@
 // stray edge, a bump, a section split for one level), not a branch of the shape.
 
 #include <algorithm>
+#include <utility>
 
 #include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
@@ -10,32 +11,6 @@
 
 namespace geoskel {
 namespace {
-
-struct LeafChain {
-  std::vector<std::size_t> nodes;  // tip first, up to the child of the branch node
-  double length = 0.0;             // including the edge into the branch node
-};
-
-/// Walks up from a tip to the first node with two or more children. Returns false when the
-/// walk reaches a root instead: that chain is a whole tree, not a spur.
-bool leaf_chain_from(std::size_t tip, const Skeleton& skeleton,
-                     const detail::SkeletonChildren& kids, LeafChain& chain, std::size_t& branch) {
-  std::size_t at = tip;
-  chain.nodes.assign(1, tip);
-  chain.length = 0.0;
-  for (;;) {
-    const std::int32_t parent = skeleton.nodes[at].parent;
-    if (parent < 0) return false;
-    const auto p = static_cast<std::size_t>(parent);
-    chain.length += distance(skeleton.nodes[at].position, skeleton.nodes[p].position);
-    if (kids.count(p) >= 2) {
-      branch = p;
-      return true;
-    }
-    at = p;
-    chain.nodes.push_back(at);
-  }
-}
 
 /// The radius a spur is measured against: the branch node's, or the median of the next few
 /// nodes above it where that is smaller. A branch node found where a level set splits stands
@@ -85,29 +60,30 @@ double leaf_reference_radius(const Skeleton& skeleton, const detail::SkeletonChi
 /// Marks the spurs of one round; returns whether any was found.
 bool mark_spurs(const Skeleton& skeleton, double spur_length, std::vector<bool>& keep) {
   const detail::SkeletonChildren kids(skeleton);
-  std::vector<std::vector<LeafChain>> short_leaves(skeleton.size());
-  LeafChain chain;
+  std::vector<std::vector<detail::LeafBranch>> short_leaves(skeleton.size());
   for (std::size_t tip = 0; tip < skeleton.size(); ++tip) {
-    std::size_t branch = 0;
-    if (kids.count(tip) != 0 || !leaf_chain_from(tip, skeleton, kids, chain, branch)) continue;
-    const double reference = leaf_reference_radius(skeleton, kids, branch, chain.nodes.back());
-    if (chain.length < spur_length * reference) {
-      short_leaves[branch].push_back(chain);
-    }
+    if (kids.count(tip) != 0) continue;
+    detail::LeafBranch leaf = detail::leaf_branch(skeleton, kids, tip);
+    if (leaf.chain.empty()) continue;
+    const std::size_t branch = leaf.branch_node;
+    const double reference = leaf_reference_radius(skeleton, kids, branch, leaf.chain.back());
+    if (leaf.length < spur_length * reference) short_leaves[branch].push_back(std::move(leaf));
   }
   bool any = false;
   for (std::size_t b = 0; b < skeleton.size(); ++b) {
-    std::vector<LeafChain>& leaves = short_leaves[b];
+    std::vector<detail::LeafBranch>& leaves = short_leaves[b];
     if (leaves.empty()) continue;
     if (leaves.size() == kids.count(b)) {
       // Every child is a short leaf: keep the longest (the first on ties) as the tip.
-      const auto longest = std::max_element(
-          leaves.begin(), leaves.end(),
-          [](const LeafChain& a, const LeafChain& c) { return a.length < c.length; });
+      const auto longest =
+          std::max_element(leaves.begin(), leaves.end(),
+                           [](const detail::LeafBranch& a, const detail::LeafBranch& c) {
+                             return a.length < c.length;
+                           });
       leaves.erase(longest);
     }
-    for (const LeafChain& leaf : leaves) {
-      for (std::size_t node : leaf.nodes) keep[node] = false;
+    for (const detail::LeafBranch& leaf : leaves) {
+      for (std::size_t node : leaf.chain) keep[node] = false;
       any = true;
     }
   }

@@ -37,6 +37,23 @@ void parent_run(const Skeleton& skeleton, const SkeletonChildren& kids, std::siz
   }
 }
 
+LeafBranch leaf_branch(const Skeleton& skeleton, const SkeletonChildren& kids, std::size_t tip) {
+  LeafBranch leaf;
+  std::size_t at = tip;
+  for (;;) {
+    leaf.chain.push_back(at);
+    const std::int32_t parent = skeleton.nodes[at].parent;
+    if (parent < 0) return {};
+    const auto up = static_cast<std::size_t>(parent);
+    leaf.length += distance(skeleton.nodes[at].position, skeleton.nodes[up].position);
+    if (kids.count(up) >= 2) {
+      leaf.branch_node = up;
+      return leaf;
+    }
+    at = up;
+  }
+}
+
 double median_radius(const Skeleton& skeleton, const std::vector<std::size_t>& nodes) {
   std::vector<double> r;
   r.reserve(nodes.size());

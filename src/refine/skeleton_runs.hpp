@@ -1,8 +1,8 @@
 #pragma once
 
 // Runs of a skeleton between branch nodes, walked from a branch node down one child or up to
-// the previous branch node, and their median radius: what branch placement and spur pruning
-// measure a branch by.
+// the previous branch node, or from a tip up to its branch node, and their median radius: what
+// branch placement, spur pruning and the hole-tip test measure a branch by.
 
 #include <cstddef>
 #include <limits>
@@ -23,6 +23,18 @@ std::vector<std::size_t> child_run(const Skeleton& skeleton, const SkeletonChild
 /// nearest first, with their curve distance from it.
 void parent_run(const Skeleton& skeleton, const SkeletonChildren& kids, std::size_t branch,
                 std::vector<std::size_t>& nodes, std::vector<double>& arc);
+
+/// A leaf branch: the nodes from a tip up to the first node with two or more children (not
+/// included), that branch node, and the curve length from the tip to it.
+struct LeafBranch {
+  std::vector<std::size_t> chain;  ///< tip first
+  std::size_t branch_node = 0;
+  double length = 0.0;
+};
+
+/// The leaf branch that ends at `tip`; its chain is empty when the walk up reaches a root
+/// first (a component that is one chain has no leaf branch: it is a whole tree, not a spur).
+LeafBranch leaf_branch(const Skeleton& skeleton, const SkeletonChildren& kids, std::size_t tip);
 
 /// The upper median of the nodes' radii; `nodes` must not be empty.
 double median_radius(const Skeleton& skeleton, const std::vector<std::size_t>& nodes);
