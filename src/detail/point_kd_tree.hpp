@@ -14,6 +14,7 @@
 
 #include <nanoflann.hpp>
 
+#include "detail/bounding_box.hpp"
 #include "geoskel/vec3.hpp"
 
 namespace geoskel::detail {
@@ -64,13 +65,8 @@ class PointKdTree {
                                                     Adaptor, 3, std::uint32_t>;
 
   static Adaptor centred_copy(std::span<const Vec3> points, Vec3& centre) {
-    Vec3 low = points.empty() ? Vec3{} : points[0];
-    Vec3 high = low;
-    for (const Vec3& p : points) {
-      low = {std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z)};
-      high = {std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z)};
-    }
-    centre = (low + high) * 0.5;
+    const Bounds box = bounding_box(points);
+    centre = (box.low + box.high) * 0.5;
     Adaptor adaptor;
     adaptor.coordinates.resize(3 * points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {

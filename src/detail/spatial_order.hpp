@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "detail/bounding_box.hpp"
 #include "geoskel/point_cloud.hpp"
 
 namespace geoskel::detail {
@@ -16,6 +17,9 @@ inline constexpr int kMortonBits = 21;
 
 /// The Morton code of every point, over the bounding cube of all of them.
 std::vector<std::uint64_t> morton_codes(std::span<const Vec3> points);
+
+/// The same for a caller that has the points' bounding box already.
+std::vector<std::uint64_t> morton_codes(std::span<const Vec3> points, const Bounds& box);
 
 /// The indices sorted by code; ties (equal codes) keep index order, so the result is
 /// deterministic.

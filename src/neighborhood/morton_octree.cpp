@@ -5,21 +5,17 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <utility>
 
+#include "detail/bounding_box.hpp"
 #include "detail/spatial_order.hpp"
 
 namespace geoskel::detail {
 namespace {
 
-void centre_coordinates(std::span<const Vec3> points, MortonOctree& tree) {
-  Vec3 low = points.empty() ? Vec3{} : points[0];
-  Vec3 high = low;
-  for (const Vec3& p : points) {
-    low = {std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z)};
-    high = {std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z)};
-  }
-  const Vec3 centre = (low + high) * 0.5;
+void centre_coordinates(std::span<const Vec3> points, const Bounds& box, MortonOctree& tree) {
+  const Vec3 centre = (box.low + box.high) * 0.5;
   const std::size_t count = points.size();
   tree.x.resize(count);
   tree.y.resize(count);
@@ -113,15 +109,19 @@ void compute_boxes(MortonOctree& tree) {
 
 MortonOctree build_morton_octree(std::span<const Vec3> points, std::size_t leaf_size) {
   MortonOctree tree;
-  std::vector<std::uint64_t> sorted_codes = morton_codes(points);
-  tree.order = order_by_code(sorted_codes);
-  // The pipeline's points are along the curve already; only other callers' codes move.
-  if (!std::is_sorted(sorted_codes.begin(), sorted_codes.end())) {
+  const Bounds box = bounding_box(points);
+  std::vector<std::uint64_t> sorted_codes = morton_codes(points, box);
+  if (std::is_sorted(sorted_codes.begin(), sorted_codes.end())) {
+    // The pipeline's points are along the curve already: nothing to sort, no code moves.
+    tree.order.resize(sorted_codes.size());
+    std::iota(tree.order.begin(), tree.order.end(), std::uint32_t{0});
+  } else {
+    tree.order = order_by_code(sorted_codes);
     std::vector<std::uint64_t> moved(sorted_codes.size());
     for (std::size_t k = 0; k < moved.size(); ++k) moved[k] = sorted_codes[tree.order[k]];
     sorted_codes = std::move(moved);
   }
-  centre_coordinates(points, tree);
+  centre_coordinates(points, box, tree);
   MortonOctree::Node root;
   root.end = static_cast<std::uint32_t>(points.size());
   tree.nodes.push_back(root);

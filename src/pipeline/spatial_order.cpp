@@ -29,13 +29,13 @@ constexpr int kBucketBits = 12;
 }  // namespace
 
 std::vector<std::uint64_t> morton_codes(std::span<const Vec3> points) {
+  return morton_codes(points, bounding_box(points));
+}
+
+std::vector<std::uint64_t> morton_codes(std::span<const Vec3> points, const Bounds& box) {
   const std::size_t count = points.size();
-  Vec3 low = points.empty() ? Vec3{} : points[0];
-  Vec3 high = low;
-  for (const Vec3& p : points) {
-    low = {std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z)};
-    high = {std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z)};
-  }
+  const Vec3& low = box.low;
+  const Vec3& high = box.high;
   constexpr double kLastCell = static_cast<double>((1u << kMortonBits) - 1);
   const double extent = std::max({high.x - low.x, high.y - low.y, high.z - low.z});
   const double scale = extent > 0.0 ? kLastCell / extent : 0.0;
