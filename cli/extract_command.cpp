@@ -259,6 +259,10 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
                   "Also write the tubes around the branches as a mesh (.obj, .ply or .stl)");
   cmd->add_flag("--no-fit", options.no_fit,
                 "Skip the fit score (distance of every point to the tubes, in local radii)");
+  cmd->add_option("--fit-points", options.fit_points,
+                  "Score the fit on at most this many points, every m-th of the input; 0 = every "
+                  "point [default: " +
+                      std::to_string(Params{}.fit_point_limit) + ", every point with --labels]");
   cmd->add_option("--neighbors", p.neighbor_count,
                   "n: order of the neighborhood graph; 0 = smallest n from --min-neighbors up "
                   "that connects it")
@@ -378,6 +382,12 @@ int run_extract_command(ExtractOptions& options) {
     if (options.no_circle_fit) options.params.fit_circles = false;
     if (options.no_contour_bridges) options.params.bridge_contours = false;
     if (options.no_fit) options.params.compute_fit = false;
+    // Each labelled point carries its fit distance, so --labels scores them all.
+    if (options.fit_points) {
+      options.params.fit_point_limit = *options.fit_points;
+    } else if (!options.labels.empty()) {
+      options.params.fit_point_limit = 0;
+    }
     if (options.paper) apply_paper_method(options.params);
     validate(options.params);
     if (!options.max_memory.empty()) parse_byte_size(options.max_memory);

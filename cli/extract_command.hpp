@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ struct ExtractOptions {
   std::string view;           ///< --view: viewer page (.html), empty for none
   std::string stages;         ///< --stages: folder for the stage pictures, empty for none
   bool no_fit = false;
+  std::optional<int> fit_points;  ///< --fit-points; unset: the default, all with --labels
   std::string source = to_string(Params{}.source);
   std::string sections = to_string(Params{}.section_rule);
   bool quiet = false;

@@ -167,6 +167,8 @@ const std::vector<Keyword>& keywords() {
              &Params::keep_loops),
       member("compute_fit", "score the tubes' fit to the points (Result.fit, labels)",
              &Params::compute_fit),
+      member("fit_point_limit", "score the fit on at most this many points (strided); 0 = all",
+             &Params::fit_point_limit),
       member("threads", "worker threads, 0 = all cores; results do not depend on it",
              &Params::threads),
   };

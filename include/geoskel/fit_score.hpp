@@ -55,6 +55,14 @@ std::vector<double> fit_distances(const PointCloud& cloud, const Skeleton& skele
 std::vector<double> fit_distances(const PointCloud& cloud, const Skeleton& skeleton,
                                   std::span<const std::int32_t> near_node);
 
+/// fit_distances on every m-th point of `cloud` only, m = ceil(size / max_points), and NaN for
+/// the others; every point when max_points is 0 or at least the size. A summary of a million
+/// such points estimates that of all of them closely (the sample is spread over the whole
+/// input), for a fraction of the cost on a larger cloud. near_node as above (or empty).
+std::vector<double> sampled_fit_distances(const PointCloud& cloud, const Skeleton& skeleton,
+                                          std::span<const std::int32_t> near_node,
+                                          std::size_t max_points);
+
 /// Median, 95th percentile and share beyond `far_threshold_r` of |distances| (NaN entries are
 /// skipped). With no finite entry, median and p95 are NaN and far_share 0.
 FitScore summarize_fit(std::span<const double> distances, double far_threshold_r = 0.5);

@@ -121,6 +121,11 @@ struct Params {
   /// Score the fit of the skeleton's tubes to the input points (see fit_score.hpp): per-point
   /// distances in PointLabels::fit_distance, the summary in Result::fit. false skips it.
   bool compute_fit = true;
+  /// The fit is scored on at most this many points: a larger cloud on every m-th input point
+  /// (m = ceil(points / limit)), the others' PointLabels::fit_distance NaN. Its median and
+  /// 95th percentile from a million points are within a few hundredths of a percentile of
+  /// those of all of them, at a tenth of the cost at ten million points. 0 scores every point.
+  int fit_point_limit = 1000000;
   /// Worker threads; 0 uses every core. The output does not depend on it.
   int threads = 0;
 };

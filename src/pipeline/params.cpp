@@ -152,6 +152,7 @@ void validate(const Params& p) {
     fail("--max-edge-ratio must be 0 (keep every edge) or at least 1");
   if (!(p.smooth_spacing >= 0.0 && std::isfinite(p.smooth_spacing)))
     fail("--smooth must be 0 (off) or a positive spacing");
+  if (p.fit_point_limit < 0) fail("--fit-points must be zero (every point) or positive");
   if (p.min_component_points < 0) fail("--min-component-points must be zero or positive");
   if (p.threads < 0 || p.threads > 1024) fail("--threads must be 0 (all cores) or positive");
   if (p.source.kind == SourceSpec::Kind::kExtreme && (p.source.axis < 0 || p.source.axis > 2))

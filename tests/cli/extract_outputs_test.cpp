@@ -8,7 +8,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -170,3 +173,35 @@ TEST_F(ExtractOutputs, ATerminatedRunLeavesAllOldOrAllNewOutputs) {
 }
 
 }  // namespace
+
+/// The fit_distance column of a labels PLY (records of 4 doubles, 3 int32, 1 float).
+std::vector<float> fit_column(const std::string& ply) {
+  const std::string end = "end_header\n";
+  const std::size_t body = ply.find(end) + end.size();
+  constexpr std::size_t kRecord = 4 * 8 + 3 * 4 + 4;
+  std::vector<float> out((ply.size() - body) / kRecord);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    std::memcpy(&out[i], ply.data() + body + i * kRecord + kRecord - 4, 4);
+  return out;
+}
+
+std::size_t nan_count(const std::vector<float>& values) {
+  return static_cast<std::size_t>(
+      std::count_if(values.begin(), values.end(), [](float v) { return std::isnan(v); }));
+}
+
+TEST_F(ExtractOutputs, LabelsCarryTheFitOfEveryPointUnlessFitPointsSaysOtherwise) {
+  const std::string extract = "extract " + path("tube.xyz") + " -q -o " + path("out.swc") +
+                              " --labels " + path("labels.ply");
+  ASSERT_EQ(run(extract), 0) << stderr_;
+  const std::vector<float> all = fit_column(slurp(path("labels.ply")));
+  ASSERT_EQ(all.size(), 2000u);
+  EXPECT_EQ(nan_count(all), 0u);
+  ASSERT_EQ(run(extract + " --fit-points 500"), 0) << stderr_;
+  const std::vector<float> sampled = fit_column(slurp(path("labels.ply")));
+  ASSERT_EQ(sampled.size(), 2000u);
+  EXPECT_EQ(nan_count(sampled), 1500u);  // every 4th point scored
+  EXPECT_EQ(sampled[4], all[4]);
+  EXPECT_EQ(run(extract + " --fit-points -3"), 2) << stderr_;
+  EXPECT_NE(stderr_.find("--fit-points"), std::string::npos) << stderr_;
+}
