@@ -18,13 +18,16 @@ namespace {
 
 constexpr std::size_t kKeptFreeBytes = std::size_t{1} << 30;
 
+#if defined(__GLIBC__)
 // The size of a transparent huge page on x86-64 and arm64 with 4 KiB pages.
 constexpr std::uintptr_t kHugePageBytes = std::uintptr_t{2} << 20;
 
 /// Asks the kernel to back the whole huge pages inside the block with huge pages: one fault
-/// then maps 2 MiB instead of 4 KiB. On this VM a GiB faulted in from two threads took 1.8 s
-/// in 4 KiB pages and 0.05 s in huge pages (measured, kernel 6.18, THP in madvise mode). Where
-/// THP is off or unknown the advice fails and the pages stay small: nothing else changes.
+/// then maps 2 MiB instead of 4 KiB. On this VM (kernel 6.18, THP in madvise mode) a GiB of
+/// reused memory faulted in from two threads in 1.8 s in small pages and 0.05 s in huge ones;
+/// fresh memory still has to be cleared, so the CLI at 1M points took 80,000 faults instead of
+/// 22,000 and about 4 % less time (measured). Where THP is off the advice fails and the pages
+/// stay small: nothing else changes.
 void advise_huge_pages(volatile char* block, std::size_t bytes) {
 #if defined(MADV_HUGEPAGE)
   const auto first = reinterpret_cast<std::uintptr_t>(block);
@@ -37,6 +40,7 @@ void advise_huge_pages(volatile char* block, std::size_t bytes) {
   (void)bytes;
 #endif
 }
+#endif
 
 // What an earlier call faulted in and left in the heap (kept, as it is never trimmed below
 // the threshold set for it): a later call for as much or less has nothing to do.
