@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <climits>
 #include <cstdint>
 #include <cstdlib>  // defines __GLIBC__ where glibc is the C library
 
@@ -57,11 +56,11 @@ void reuse_freed_memory() {
 
 void prefault_heap(std::size_t bytes, int threads) {
 #if defined(__GLIBC__)
-  bytes = std::min<std::size_t>(bytes, INT_MAX - kKeptFreeBytes / 16);
   if (bytes < kPrefaultMinimumBytes || bytes <= prefaulted_bytes) return;
-  // Kept when freed: the trim threshold must exceed the block.
-  mallopt(M_TRIM_THRESHOLD,
-          static_cast<int>(std::max<std::size_t>(kKeptFreeBytes, bytes + kKeptFreeBytes / 16)));
+  // Kept when freed: no trimming at all (-1), as the threshold is an int and ten million points
+  // prefault more than 2 GiB (a block capped there left a third of the peak to fault in from
+  // one thread).
+  mallopt(M_TRIM_THRESHOLD, -1);
   auto* block = static_cast<volatile char*>(std::malloc(bytes));
   if (block == nullptr) return;
   advise_huge_pages(block, bytes);
