@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "geoskel/neighborhood_graph.hpp"
+#include "geoskel/point_cloud.hpp"
 #include "geoskel/skeleton.hpp"
 
 namespace geoskel {
@@ -49,6 +50,22 @@ std::vector<std::int32_t> trim_tip_caps(Skeleton& skeleton, double ratio);
 /// prune_spurs does.
 std::vector<std::int32_t> drop_hole_tips(Skeleton& skeleton, const NeighborhoodGraph& graph,
                                          std::span<const std::int32_t> vertex_node);
+
+/// Merges the arcs of rings cut by a hole: where holes cut a tube's ring into arcs over a few
+/// levels, each arc becomes a section, and the tree a branch node with a short leaf per arc.
+/// A leaf branch at most 8 radii long is an arc when at least 3/4 of its sections, joined with
+/// the other points of the same level around them (within 2.2 radii, at least half as many as
+/// the section's), fit one circle (fit_section_circle) whose radius is within 35 % of the
+/// tube's (the median radius of the branch above the split) and whose centre is within 1.2
+/// radii of the section: the sections of a real fork at one level are separate rings. The
+/// leaf's nodes are removed; where most of the other points belong to a node of the same
+/// level, that node moves to the circle's centre and takes its radius. Repeated while arcs are
+/// found (a ring cut in three: at most 4 rounds). `vertex_node` and `vertex_level` are each
+/// point's node and level (PointLabels, -1 for none). Returns the old-to-new node map; an
+/// arc's node maps to the node it joined, or to its nearest kept ancestor.
+std::vector<std::int32_t> merge_hole_arcs(Skeleton& skeleton, const PointCloud& cloud,
+                                          std::span<const std::int32_t> vertex_node,
+                                          std::span<const std::int32_t> vertex_level);
 
 /// Reorders the nodes so that every parent comes before its children (breadth first from the
 /// roots, roots and children in their old order). Returns, per old node, its new index.

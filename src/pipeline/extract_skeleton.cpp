@@ -389,10 +389,13 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
       detail::label_points(field, components, levels, sections, section_node, component_node);
   // With --keep-loops the facing tips are where loops close, and the loops are kept instead.
   if (params.drop_hole_tips && !params.keep_loops) {
-    const std::vector<std::int32_t> dropped = drop_hole_tips(skeleton, graph, labels.node);
-    for (std::int32_t& node : labels.node) {
-      if (node >= 0) node = dropped[static_cast<std::size_t>(node)];
-    }
+    auto relabel = [&labels](const std::vector<std::int32_t>& map) {
+      for (std::int32_t& node : labels.node) {
+        if (node >= 0) node = map[static_cast<std::size_t>(node)];
+      }
+    };
+    relabel(merge_hole_arcs(skeleton, cloud, labels.node, labels.level));
+    relabel(drop_hole_tips(skeleton, graph, labels.node));
   }
   clock.done("labels");
   // After refine, so that pruning, branch placement and smoothing only ever see a tree.
