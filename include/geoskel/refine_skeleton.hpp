@@ -60,10 +60,13 @@ std::vector<std::int32_t> drop_hole_tips(Skeleton& skeleton, const NeighborhoodG
 /// radii of the section: the sections of a real fork at one level are separate rings. The
 /// leaf's nodes are removed; where most of the other points belong to a node of the same
 /// level, that node moves to the circle's centre and takes its radius. Repeated while arcs are
-/// found (a ring cut in three: at most 4 rounds). `vertex_node` and `vertex_level` are each
-/// point's node and level (PointLabels, -1 for none). Returns the old-to-new node map; an
-/// arc's node maps to the node it joined, or to its nearest kept ancestor.
+/// found (a ring cut in three: at most 4 rounds). Only where the graph resolves the tube (the
+/// leaf's points' mean edge at most r / 4, as for drop_hole_tips). `graph` is the cloud's
+/// neighborhood graph; `vertex_node` and `vertex_level` are each point's node and level
+/// (PointLabels, -1 for none). Returns the old-to-new node map; an arc's node maps to the node
+/// it joined, or to its nearest kept ancestor.
 std::vector<std::int32_t> merge_hole_arcs(Skeleton& skeleton, const PointCloud& cloud,
+                                          const NeighborhoodGraph& graph,
                                           std::span<const std::int32_t> vertex_node,
                                           std::span<const std::int32_t> vertex_level);
 

@@ -394,7 +394,7 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
         if (node >= 0) node = map[static_cast<std::size_t>(node)];
       }
     };
-    relabel(merge_hole_arcs(skeleton, cloud, labels.node, labels.level));
+    relabel(merge_hole_arcs(skeleton, cloud, graph, labels.node, labels.level));
     relabel(drop_hole_tips(skeleton, graph, labels.node));
   }
   clock.done("labels");

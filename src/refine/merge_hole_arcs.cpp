@@ -31,6 +31,12 @@ constexpr double kMinRingShare = 0.6;
 constexpr double kRadiusTolerance = 0.35;
 constexpr double kMaxCentreOffset = 1.2;
 constexpr int kMaxRounds = 4;
+// The leaf's points' mean graph edge is at most this share of the tube's radius (as for
+// drop_hole_tips): in a sparser scan a level's points beside a twig are its neighbours', and a
+// ring through a handful of points says nothing. Without this test 5 of the 27 TreePointCloud
+// scans lost one or two of their found junctions (with r / 3: 3 scans lost one; with r / 4:
+// none, and the suite's tree d5 s2 / holes keeps one false branch, its twigs too thin).
+constexpr double kMaxSpacingToRadius = 0.25;
 
 /// The points of every node and of every level, by index into the cloud.
 struct PointGroups {
@@ -130,14 +136,27 @@ struct ArcMerge {
 };
 
 /// The merge of the leaf ending at `tip`, or an empty one when it is not an arc of a ring.
+/// The mean of the points' spacing over the nodes' points.
+double mean_spacing(const std::vector<std::size_t>& nodes, const PointGroups& groups,
+                    const std::vector<float>& spacing) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t node : nodes) {
+    for (std::uint32_t v : groups.of_node[node]) sum += spacing[v];
+    count += groups.of_node[node].size();
+  }
+  return count > 0 ? sum / static_cast<double>(count) : 0.0;
+}
+
 ArcMerge arc_merge(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
                    const PointCloud& cloud, const PointGroups& groups,
-                   std::span<const std::int32_t> vertex_node, std::size_t tip,
-                   std::vector<bool>& in_leaf) {
+                   std::span<const std::int32_t> vertex_node, const std::vector<float>& spacing,
+                   std::size_t tip, std::vector<bool>& in_leaf) {
   const detail::LeafBranch leaf = detail::leaf_branch(skeleton, kids, tip);
   if (leaf.chain.empty()) return {};
   const double radius = tube_radius(skeleton, kids, leaf.branch_node);
   if (!(radius > 0.0) || leaf.length > kMaxArcLength * radius) return {};
+  if (mean_spacing(leaf.chain, groups, spacing) > kMaxSpacingToRadius * radius) return {};
   for (std::size_t node : leaf.chain) in_leaf[node] = true;
   ArcMerge merge;
   merge.arc = leaf.chain;
@@ -166,6 +185,7 @@ ArcMerge arc_merge(const Skeleton& skeleton, const detail::SkeletonChildren& kid
 /// One round over every tip; returns the old-to-new node map, or an empty one when no arc was
 /// found. `vertex_node` is updated to the new nodes.
 std::vector<std::int32_t> merge_round(Skeleton& skeleton, const PointCloud& cloud,
+                                      const std::vector<float>& spacing,
                                       std::span<std::int32_t> vertex_node,
                                       std::span<const std::int32_t> vertex_level) {
   const std::size_t count = skeleton.size();
@@ -178,7 +198,8 @@ std::vector<std::int32_t> merge_round(Skeleton& skeleton, const PointCloud& clou
   bool any = false;
   for (std::size_t tip = 0; tip < count; ++tip) {
     if (kids.count(tip) != 0 || skeleton.nodes[tip].parent < 0) continue;
-    const ArcMerge merge = arc_merge(skeleton, kids, cloud, groups, vertex_node, tip, in_leaf);
+    const ArcMerge merge =
+        arc_merge(skeleton, kids, cloud, groups, vertex_node, spacing, tip, in_leaf);
     if (merge.arc.empty()) continue;
     // An arc whose sections took in another arc this round, or that would join one merged
     // away, waits for the next round, when the tree shows what is left of it.
@@ -213,17 +234,22 @@ std::vector<std::int32_t> merge_round(Skeleton& skeleton, const PointCloud& clou
 }  // namespace
 
 std::vector<std::int32_t> merge_hole_arcs(Skeleton& skeleton, const PointCloud& cloud,
+                                          const NeighborhoodGraph& graph,
                                           std::span<const std::int32_t> vertex_node,
                                           std::span<const std::int32_t> vertex_level) {
   std::vector<std::int32_t> remap(skeleton.size());
   for (std::size_t i = 0; i < remap.size(); ++i) remap[i] = static_cast<std::int32_t>(i);
-  if (vertex_node.size() != cloud.size() || vertex_level.size() != cloud.size()) return remap;
+  if (vertex_node.size() != cloud.size() || vertex_level.size() != cloud.size() ||
+      graph.vertex_count() != cloud.size())
+    return remap;
+  const std::vector<float> spacing = vertex_spacing(graph);
   std::vector<std::int32_t> node_of(vertex_node.begin(), vertex_node.end());
   for (std::int32_t& node : node_of) {
     if (node >= static_cast<std::int32_t>(skeleton.size())) node = -1;
   }
   for (int round = 0; round < kMaxRounds; ++round) {
-    const std::vector<std::int32_t> step = merge_round(skeleton, cloud, node_of, vertex_level);
+    const std::vector<std::int32_t> step =
+        merge_round(skeleton, cloud, spacing, node_of, vertex_level);
     if (step.empty()) break;
     remap = compose_node_maps(remap, step);
   }

@@ -4,14 +4,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "geoskel/neighborhood_graph.hpp"
 #include "geoskel/refine_skeleton.hpp"
 
 namespace geoskel {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kStep = 0.25;  // between levels, along the tube
-constexpr int kRingPoints = 48;
+constexpr double kStep = 0.2;  // between levels, along the tube
+constexpr int kRingPoints = 64;
 
 /// A skeleton with the cloud its sections came from: each point's node and level.
 struct Scene {
@@ -29,6 +30,11 @@ struct Scene {
     node.push_back(owner);
     level.push_back(lvl);
   }
+  /// merge_hole_arcs on the scene, with the cloud's 8-nearest-neighbour graph.
+  std::vector<std::int32_t> merge() {
+    const NeighborhoodGraph graph = build_neighborhood_graph(cloud, 8, 8, 8, 0.0, false);
+    return merge_hole_arcs(skeleton, cloud, graph, node, level);
+  }
 };
 
 Vec3 centroid(const std::vector<Vec3>& points) {
@@ -38,10 +44,10 @@ Vec3 centroid(const std::vector<Vec3>& points) {
 }
 
 /// The ring of radius 1 around the z axis at height z, from angle `from` to `to`.
-std::vector<Vec3> arc(double z, double from, double to) {
+std::vector<Vec3> arc(double z, double from, double to, int ring_points = kRingPoints) {
   std::vector<Vec3> out;
-  for (int k = 0; k < kRingPoints; ++k) {
-    const double a = 2.0 * kPi * k / kRingPoints;
+  for (int k = 0; k < ring_points; ++k) {
+    const double a = 2.0 * kPi * k / ring_points;
     if (a >= from && a < to) out.push_back({std::cos(a), std::sin(a), z});
   }
   return out;
@@ -51,22 +57,22 @@ std::vector<Vec3> arc(double z, double from, double to) {
 /// and z = 5 that cut each ring into the arcs [0, 4) and [4, 2 pi) radians: the tree has a
 /// branch node at z = 3, a leaf for the small arc that ends at z = 5, and the big arc's chain
 /// that runs on as the whole ring up to z = 10. Each arc's node sits at its barycenter.
-Scene ring_cut_by_holes() {
+Scene ring_cut_by_holes(int ring_points = kRingPoints) {
   Scene s;
   std::int32_t at = -1;
   int lvl = 0;
   for (; lvl * kStep <= 3.0 + 1e-9; ++lvl) {
     const double z = lvl * kStep;
     at = s.add_node({0, 0, z}, 1.0, at, lvl);
-    for (const Vec3& p : arc(z, 0.0, 2.0 * kPi)) s.add_point(p, at, lvl);
+    for (const Vec3& p : arc(z, 0.0, 2.0 * kPi, ring_points)) s.add_point(p, at, lvl);
   }
   const std::int32_t branch = at;
   std::int32_t small = branch;
   std::int32_t big = branch;
   for (; lvl * kStep <= 5.0 + 1e-9; ++lvl) {
     const double z = lvl * kStep;
-    const std::vector<Vec3> a = arc(z, 0.0, 4.0);
-    const std::vector<Vec3> b = arc(z, 4.0, 2.0 * kPi);
+    const std::vector<Vec3> a = arc(z, 0.0, 4.0, ring_points);
+    const std::vector<Vec3> b = arc(z, 4.0, 2.0 * kPi, ring_points);
     small = s.add_node(centroid(a), 0.5, small, lvl);
     for (const Vec3& p : a) s.add_point(p, small, lvl);
     big = s.add_node(centroid(b), 0.6, big, lvl);
@@ -75,7 +81,7 @@ Scene ring_cut_by_holes() {
   for (; lvl * kStep <= 10.0 + 1e-9; ++lvl) {
     const double z = lvl * kStep;
     big = s.add_node({0, 0, z}, 1.0, big, lvl);
-    for (const Vec3& p : arc(z, 0.0, 2.0 * kPi)) s.add_point(p, big, lvl);
+    for (const Vec3& p : arc(z, 0.0, 2.0 * kPi, ring_points)) s.add_point(p, big, lvl);
   }
   return s;
 }
@@ -94,9 +100,9 @@ TEST(MergeHoleArcs, ArcsOfARingCutByHolesBecomeOneChainOnTheAxis) {
   Scene s = ring_cut_by_holes();
   ASSERT_EQ(branch_node_count(s.skeleton), 1u);
   const std::size_t before = s.skeleton.size();
-  const std::vector<std::int32_t> map = merge_hole_arcs(s.skeleton, s.cloud, s.node, s.level);
+  const std::vector<std::int32_t> map = s.merge();
   EXPECT_EQ(branch_node_count(s.skeleton), 0u);
-  EXPECT_EQ(s.skeleton.size(), before - 8);  // the small arc's 8 nodes
+  EXPECT_EQ(s.skeleton.size(), before - 10);  // the small arc's 10 nodes
   ASSERT_EQ(map.size(), before);
   // Every node is on the axis again, with the tube's radius where the arcs were.
   for (const SkeletonNode& n : s.skeleton.nodes) {
@@ -146,7 +152,7 @@ Scene real_fork() {
 TEST(MergeHoleArcs, TheArmsOfARealForkStay) {
   Scene s = real_fork();
   const Skeleton before = s.skeleton;
-  merge_hole_arcs(s.skeleton, s.cloud, s.node, s.level);
+  s.merge();
   ASSERT_EQ(s.skeleton.size(), before.size());
   EXPECT_EQ(branch_node_count(s.skeleton), 1u);
   for (std::size_t i = 0; i < before.size(); ++i) {
@@ -158,9 +164,19 @@ TEST(MergeHoleArcs, LabelsOfAnotherSizeChangeNothing) {
   Scene s = ring_cut_by_holes();
   const std::size_t before = s.skeleton.size();
   s.level.pop_back();
-  const std::vector<std::int32_t> map = merge_hole_arcs(s.skeleton, s.cloud, s.node, s.level);
+  const std::vector<std::int32_t> map = s.merge();
   EXPECT_EQ(s.skeleton.size(), before);
   for (std::size_t i = 0; i < map.size(); ++i) EXPECT_EQ(map[i], static_cast<std::int32_t>(i));
+}
+
+TEST(MergeHoleArcs, ACloudTooSparseForTheTubeIsLeftAlone) {
+  // 12 points a ring: the graph's edges are half a radius long, and a level's points beside a
+  // twig could as well be its neighbour's.
+  Scene s = ring_cut_by_holes(12);
+  const std::size_t before = s.skeleton.size();
+  s.merge();
+  EXPECT_EQ(s.skeleton.size(), before);
+  EXPECT_EQ(branch_node_count(s.skeleton), 1u);
 }
 
 }  // namespace
