@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geoskel/link_sections.hpp"
+#include "link/tree_edge_crossings.hpp"
 #include "pipeline/label_points.hpp"
 
 namespace geoskel::detail {
@@ -19,6 +19,7 @@ PointLabels label_points(const GeodesicField& field, const GraphComponents& comp
   labels.component = components.label;
   labels.level.assign(count, -1);
   labels.node.assign(count, -1);
+  const TreeEdgeCrossings index(levels, field);
   const auto signed_count = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
@@ -34,7 +35,7 @@ PointLabels label_points(const GeodesicField& field, const GraphComponents& comp
     const auto level = static_cast<std::uint32_t>(levels.component_first_level[c] +
                                                   static_cast<std::uint32_t>(above) - 1);
     const std::uint32_t section =
-        section_below(static_cast<std::uint32_t>(v), level, levels, sections, field);
+        section_below(static_cast<std::uint32_t>(v), level, levels, sections, field, index);
     if (section != kNoVertex && section_node[section] >= 0) labels.node[v] = section_node[section];
   }
   return labels;
