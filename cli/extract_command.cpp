@@ -260,8 +260,8 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
   cmd->add_flag("--no-fit", options.no_fit,
                 "Skip the fit score (distance of every point to the tubes, in local radii)");
   cmd->add_option("--fit-points", options.fit_points,
-                  "Score the fit on at most this many points, every m-th of the input; 0 = every "
-                  "point [default: " +
+                  "Score the fit on about this many points at most, a fixed sample of the input; "
+                  "0 = every point [default: " +
                       std::to_string(Params{}.fit_point_limit) + ", every point with --labels]");
   cmd->add_option("--neighbors", p.neighbor_count,
                   "n: order of the neighborhood graph; 0 = smallest n from --min-neighbors up "
@@ -304,8 +304,8 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
                 "them to where the branches meet");
   cmd->add_flag("--keep-hole-tips", options.keep_hole_tips,
                 "Keep the short leaf branches whose end touches the surface farther along the "
-                "tree (fronts that split around a hole and stopped where they met again), "
-                "which are removed by default");
+                "tree (fronts that split around a hole and stopped where they met again) and "
+                "the arcs of rings cut by a hole, which are removed or merged by default");
   cmd->add_flag("--no-circle-fit", options.no_circle_fit,
                 "Axis points are the sections' barycenters (the paper) instead of fitted circle "
                 "centres");

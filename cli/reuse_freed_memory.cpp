@@ -24,9 +24,9 @@ constexpr std::uintptr_t kHugePageBytes = std::uintptr_t{2} << 20;
 /// Asks the kernel to back the whole huge pages inside the block with huge pages: one fault
 /// then maps 2 MiB instead of 4 KiB. On this VM (kernel 6.18, THP in madvise mode) a GiB of
 /// reused memory faulted in from two threads in 1.8 s in small pages and 0.05 s in huge ones;
-/// fresh memory still has to be cleared, so the CLI at 1M points took 80,000 faults instead of
-/// 22,000 and about 4 % less time (measured). Where THP is off the advice fails and the pages
-/// stay small: nothing else changes.
+/// fresh memory still has to be cleared, so the CLI at 1M points took 22,000 faults instead
+/// of 80,000 and about 4 % less time (measured). With THP set to never the advice does
+/// nothing, and on a kernel without THP it fails: the pages stay small, nothing else changes.
 void advise_huge_pages(volatile char* block, std::size_t bytes) {
 #if defined(MADV_HUGEPAGE)
   const auto first = reinterpret_cast<std::uintptr_t>(block);
@@ -41,8 +41,8 @@ void advise_huge_pages(volatile char* block, std::size_t bytes) {
 }
 #endif
 
-// What an earlier call faulted in and left in the heap (kept, as it is never trimmed below
-// the threshold set for it): a later call for as much or less has nothing to do.
+// What an earlier call faulted in and left in the heap (kept, as the heap is no longer
+// trimmed): a later call for as much or less has nothing to do.
 std::size_t prefaulted_bytes = 0;
 
 }  // namespace

@@ -20,8 +20,11 @@ inline constexpr std::size_t kPrefaultMinimumBytes = std::size_t{64} << 20;
 /// reuse (after reuse_freed_memory). On this VM the first touch of a page is dear (3 s per GB
 /// from one thread, 1.5 s from two, measured), and the pipeline's large arrays are mostly
 /// first written by one thread (a vector's zero fill): faulting the heap in parallel first
-/// halves that cost. Give it less than the run will use, or the peak memory grows. A call for
-/// no more than an earlier one does nothing.
+/// halves that cost; the block is advised into transparent huge pages where the kernel has
+/// them. Give it less than the run will use, or the peak memory grows. From the first call on
+/// the heap is never trimmed (a block of ten million points' 2.4 GB is beyond the int that
+/// sets a trim threshold), so a batch run keeps the largest file's peak until it ends. A call
+/// for no more than an earlier one does nothing.
 void prefault_heap(std::size_t bytes, int threads);
 
 }  // namespace geoskel::cli

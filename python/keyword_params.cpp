@@ -147,7 +147,7 @@ const std::vector<Keyword>& keywords() {
              &Params::cap_radius_ratio),
       member("place_branch_nodes", "move branch nodes to where the branches meet",
              &Params::place_branch_nodes),
-      member("drop_hole_tips", "remove leaf branches that are fronts stopped by a hole",
+      member("drop_hole_tips", "remove hole fronts, merge arcs of rings cut by holes",
              &Params::drop_hole_tips),
       member("smooth_spacing", "resample each branch as a spline at this spacing; 0 = off",
              &Params::smooth_spacing),

@@ -31,7 +31,8 @@ pybind11::dict skeleton_to_arrays(const Skeleton& skeleton);
 Skeleton skeleton_from_arrays(pybind11::handle arrays);
 
 /// "node", "level", "component" (N,) int32 and "distance" (N,) float64, and "fit_distance"
-/// (N,) float64 where the fit was computed.
+/// (N,) float64 where the fit was computed (NaN for the points left out of a fit sample, see
+/// Params::fit_point_limit).
 pybind11::dict labels_to_arrays(const PointLabels& labels);
 
 }  // namespace geoskel::python

@@ -55,10 +55,15 @@ std::vector<double> fit_distances(const PointCloud& cloud, const Skeleton& skele
 std::vector<double> fit_distances(const PointCloud& cloud, const Skeleton& skeleton,
                                   std::span<const std::int32_t> near_node);
 
-/// fit_distances on every m-th point of `cloud` only, m = ceil(size / max_points), and NaN for
-/// the others; every point when max_points is 0 or at least the size. A summary of a million
-/// such points estimates that of all of them closely (the sample is spread over the whole
-/// input), for a fraction of the cost on a larger cloud. near_node as above (or empty).
+/// Whether point `index` is in the fit sample of a cloud thinned `stride` times: about one
+/// point in `stride`, picked by a hash of the index (the same points every run; every point for
+/// a stride of 0 or 1).
+bool in_fit_sample(std::size_t index, std::size_t stride);
+
+/// fit_distances on a sample of `cloud` only, about max_points points (in_fit_sample with
+/// stride ceil(size / max_points)), and NaN for the others; every point when max_points is 0
+/// or at least the size. A summary of a million such points estimates that of all of them
+/// closely, for a fraction of the cost on a larger cloud. near_node as above (or empty).
 std::vector<double> sampled_fit_distances(const PointCloud& cloud, const Skeleton& skeleton,
                                           std::span<const std::int32_t> near_node,
                                           std::size_t max_points);

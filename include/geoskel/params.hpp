@@ -107,7 +107,8 @@ struct Params {
   /// the paper's placement at the first level that splits.
   bool place_branch_nodes = true;
   /// Remove the leaf branches that are fronts stopped by a hole in the surface (see
-  /// drop_hole_tips); false keeps them. Not applied with keep_loops, where such facing tips
+  /// drop_hole_tips) and merge the arcs of rings cut by a short hole into one section (see
+  /// merge_hole_arcs); false keeps both. Not applied with keep_loops, where such facing tips
   /// are where the loops close.
   bool drop_hole_tips = true;
   /// Each branch replaced by a smoothing spline resampled at this spacing (cloud units; see
@@ -121,10 +122,11 @@ struct Params {
   /// Score the fit of the skeleton's tubes to the input points (see fit_score.hpp): per-point
   /// distances in PointLabels::fit_distance, the summary in Result::fit. false skips it.
   bool compute_fit = true;
-  /// The fit is scored on at most this many points: a larger cloud on every m-th input point
-  /// (m = ceil(points / limit)), the others' PointLabels::fit_distance NaN. Its median and
-  /// 95th percentile from a million points are within a few hundredths of a percentile of
-  /// those of all of them, at a tenth of the cost at ten million points. 0 scores every point.
+  /// The fit is scored on about this many points at most: a larger cloud on a fixed sample of
+  /// one point in m (m = ceil(points / limit), see sampled_fit_distances), the others'
+  /// PointLabels::fit_distance NaN. Its median and 95th percentile from a million points are
+  /// within a few hundredths of a percent of those of all of them, at a tenth of the cost at
+  /// ten million points. 0 scores every point.
   int fit_point_limit = 1000000;
   /// Worker threads; 0 uses every core. The output does not depend on it.
   int threads = 0;

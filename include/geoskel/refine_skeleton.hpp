@@ -53,18 +53,19 @@ std::vector<std::int32_t> drop_hole_tips(Skeleton& skeleton, const NeighborhoodG
 
 /// Merges the arcs of rings cut by a hole: where holes cut a tube's ring into arcs over a few
 /// levels, each arc becomes a section, and the tree a branch node with a short leaf per arc.
-/// A leaf branch at most 8 radii long is an arc when at least 3/4 of its sections, joined with
-/// the other points of the same level around them (within 2.2 radii, at least half as many as
-/// the section's), fit one circle (fit_section_circle) whose radius is within 35 % of the
-/// tube's (the median radius of the branch above the split) and whose centre is within 1.2
-/// radii of the section: the sections of a real fork at one level are separate rings. The
-/// leaf's nodes are removed; where most of the other points belong to a node of the same
-/// level, that node moves to the circle's centre and takes its radius. Repeated while arcs are
-/// found (a ring cut in three: at most 4 rounds). Only where the graph resolves the tube (the
-/// leaf's points' mean edge at most r / 4, as for drop_hole_tips). `graph` is the cloud's
-/// neighborhood graph; `vertex_node` and `vertex_level` are each point's node and level
-/// (PointLabels, -1 for none). Returns the old-to-new node map; an arc's node maps to the node
-/// it joined, or to its nearest kept ancestor.
+/// A leaf branch at most 8 radii long is an arc when at least three fifths of its sections,
+/// each joined with the other points of its level and component around it (within 2.2 radii,
+/// at least half as many as its own), fit one circle (fit_section_circle) whose radius is
+/// within 35 % of the tube's (the median radius of the branch above the split) and whose
+/// centre is within 1.2 radii of the section: the sections of a real fork at one level are
+/// separate rings. The leaf's nodes are removed; where the largest share of the other points
+/// belongs to a node of the same level, that node moves to the circle's centre and takes its
+/// radius. Repeated while arcs are found (a ring cut in three: at most 4 rounds). Only where
+/// the points resolve the tube: the mean of their vertex_spacing over the leaf's points at
+/// most a quarter of the tube's radius. `graph` is the cloud's neighborhood graph;
+/// `vertex_node` and `vertex_level` are each point's node and level (PointLabels, -1 for none).
+/// Returns the old-to-new node map; an arc's node maps to the node it joined, or to its nearest
+/// kept ancestor.
 std::vector<std::int32_t> merge_hole_arcs(Skeleton& skeleton, const PointCloud& cloud,
                                           const NeighborhoodGraph& graph,
                                           std::span<const std::int32_t> vertex_node,

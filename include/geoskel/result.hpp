@@ -17,7 +17,9 @@ struct PointLabels {
   std::vector<std::int32_t> node;        ///< skeleton node the point belongs to
   std::vector<std::uint32_t> component;  ///< connected component of the neighborhood graph
   /// Signed distance to the skeleton's tube surface in local radii (see fit_score.hpp);
-  /// empty when the fit was not computed (Params::compute_fit false).
+  /// empty when the fit was not computed (Params::compute_fit false). Above
+  /// Params::fit_point_limit points only a sample is scored and the others are NaN
+  /// (fit_point_limit = 0 scores every point).
   std::vector<double> fit_distance;
 };
 

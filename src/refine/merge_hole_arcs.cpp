@@ -87,20 +87,28 @@ detail::SectionCircle one_ring(const std::vector<Vec3>& points, Vec3 near, doubl
   return ring;
 }
 
-/// The leaf's points at one level and the other points of that level beside them (within
-/// kMaxCentreOffset + 1 radii of the leaf's node, in other nodes): the rest of its ring if the
-/// leaf is an arc. Also the node most of the others belong to.
+/// The leaf node's points of its own level and the other points of that level beside them
+/// (within kMaxCentreOffset + 1 radii of the node, in other nodes of its component): the rest
+/// of its ring if the leaf is an arc. Also the node that the largest share of the others
+/// belongs to. Levels count from each component's first, so the component must match too.
 struct LevelRing {
   std::vector<Vec3> points;
+  std::size_t own = 0;
   std::size_t others = 0;
   std::int64_t other_node = -1;
 };
 
-LevelRing level_ring(const PointCloud& cloud, const PointGroups& groups,
-                     std::span<const std::int32_t> vertex_node, const std::vector<bool>& in_leaf,
-                     const SkeletonNode& node, std::size_t index, double radius) {
+LevelRing level_ring(const Skeleton& skeleton, const PointCloud& cloud, const PointGroups& groups,
+                     std::span<const std::int32_t> vertex_node,
+                     std::span<const std::int32_t> vertex_level, const std::vector<bool>& in_leaf,
+                     std::size_t index, double radius) {
+  const SkeletonNode& node = skeleton.nodes[index];
   LevelRing ring;
-  for (std::uint32_t v : groups.of_node[index]) ring.points.push_back(cloud.points[v]);
+  // A smoothed skeleton's node may hold points of several levels, or none.
+  for (std::uint32_t v : groups.of_node[index]) {
+    if (vertex_level[v] == node.level) ring.points.push_back(cloud.points[v]);
+  }
+  ring.own = ring.points.size();
   if (node.level < 0 || static_cast<std::size_t>(node.level) >= groups.of_level.size())
     return ring;
   std::vector<std::int32_t> owners;
@@ -108,6 +116,7 @@ LevelRing level_ring(const PointCloud& cloud, const PointGroups& groups,
   for (std::uint32_t v : groups.of_level[static_cast<std::size_t>(node.level)]) {
     const std::int32_t owner = vertex_node[v];
     if (in_leaf[static_cast<std::size_t>(owner)]) continue;
+    if (skeleton.nodes[static_cast<std::size_t>(owner)].component != node.component) continue;
     if (distance(cloud.points[v], node.position) > reach) continue;
     ring.points.push_back(cloud.points[v]);
     owners.push_back(owner);
@@ -135,7 +144,6 @@ struct ArcMerge {
   std::vector<detail::SectionCircle> rings;
 };
 
-/// The merge of the leaf ending at `tip`, or an empty one when it is not an arc of a ring.
 /// The mean of the points' spacing over the nodes' points.
 double mean_spacing(const std::vector<std::size_t>& nodes, const PointGroups& groups,
                     const std::vector<float>& spacing) {
@@ -148,25 +156,34 @@ double mean_spacing(const std::vector<std::size_t>& nodes, const PointGroups& gr
   return count > 0 ? sum / static_cast<double>(count) : 0.0;
 }
 
+/// Each point's node and level, and the points' spacing, as merge_round sees them.
+struct PointLabelsView {
+  std::span<const std::int32_t> node;
+  std::span<const std::int32_t> level;
+  const std::vector<float>& spacing;
+};
+
+/// The merge of the leaf ending at `tip`, or an empty one when it is not an arc of a ring.
 ArcMerge arc_merge(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
                    const PointCloud& cloud, const PointGroups& groups,
-                   std::span<const std::int32_t> vertex_node, const std::vector<float>& spacing,
-                   std::size_t tip, std::vector<bool>& in_leaf) {
+                   const PointLabelsView& labels, std::size_t tip, std::vector<bool>& in_leaf) {
   const detail::LeafBranch leaf = detail::leaf_branch(skeleton, kids, tip);
   if (leaf.chain.empty()) return {};
   const double radius = tube_radius(skeleton, kids, leaf.branch_node);
   if (!(radius > 0.0) || leaf.length > kMaxArcLength * radius) return {};
-  if (mean_spacing(leaf.chain, groups, spacing) > kMaxSpacingToRadius * radius) return {};
+  if (mean_spacing(leaf.chain, groups, labels.spacing) > kMaxSpacingToRadius * radius) return {};
   for (std::size_t node : leaf.chain) in_leaf[node] = true;
   ArcMerge merge;
   merge.arc = leaf.chain;
   std::size_t rings = 0;
   for (std::size_t node : leaf.chain) {
     const SkeletonNode& a = skeleton.nodes[node];
-    const LevelRing level = level_ring(cloud, groups, vertex_node, in_leaf, a, node, radius);
+    const LevelRing level =
+        level_ring(skeleton, cloud, groups, labels.node, labels.level, in_leaf, node, radius);
     detail::SectionCircle ring;
-    // The others must be a good part of the ring, not a few points of a neighbouring level.
-    if (level.others >= groups.of_node[node].size() / 2)
+    // The others must be a good part of the ring, not a few points of a neighbouring level; a
+    // node without points of its own is no arc.
+    if (level.own > 0 && level.others >= level.own / 2)
       ring = one_ring(level.points, a.position, radius);
     std::int64_t into = -1;
     if (ring.fitted && level.other_node >= 0 &&
@@ -198,8 +215,8 @@ std::vector<std::int32_t> merge_round(Skeleton& skeleton, const PointCloud& clou
   bool any = false;
   for (std::size_t tip = 0; tip < count; ++tip) {
     if (kids.count(tip) != 0 || skeleton.nodes[tip].parent < 0) continue;
-    const ArcMerge merge =
-        arc_merge(skeleton, kids, cloud, groups, vertex_node, spacing, tip, in_leaf);
+    const ArcMerge merge = arc_merge(skeleton, kids, cloud, groups,
+                                     {vertex_node, vertex_level, spacing}, tip, in_leaf);
     if (merge.arc.empty()) continue;
     // An arc whose sections took in another arc this round, or that would join one merged
     // away, waits for the next round, when the tree shows what is left of it.

@@ -200,8 +200,12 @@ TEST_F(ExtractOutputs, LabelsCarryTheFitOfEveryPointUnlessFitPointsSaysOtherwise
   ASSERT_EQ(run(extract + " --fit-points 500"), 0) << stderr_;
   const std::vector<float> sampled = fit_column(slurp(path("labels.ply")));
   ASSERT_EQ(sampled.size(), 2000u);
-  EXPECT_EQ(nan_count(sampled), 1500u);  // every 4th point scored
-  EXPECT_EQ(sampled[4], all[4]);
+  EXPECT_NEAR(static_cast<double>(nan_count(sampled)), 1500.0, 100.0);  // one in four scored
+  for (std::size_t i = 0; i < sampled.size(); ++i) {
+    if (!std::isnan(sampled[i])) {
+      EXPECT_EQ(sampled[i], all[i]) << i;
+    }
+  }
   EXPECT_EQ(run(extract + " --fit-points -3"), 2) << stderr_;
   EXPECT_NE(stderr_.find("--fit-points"), std::string::npos) << stderr_;
 }

@@ -37,22 +37,33 @@ TEST(SampledFitDistances, EveryPointWhenTheLimitIsZeroOrAtLeastTheSize) {
   EXPECT_EQ(sampled_fit_distances(scene.cloud, scene.skeleton, {}, 3000), all);
 }
 
-TEST(SampledFitDistances, ScoresEveryMthPointExactlyAndLeavesTheOthersNaN) {
+TEST(SampledFitDistances, ScoresTheSampleExactlyAndLeavesTheOthersNaN) {
   const Scene scene = noisy_tree(3001);
   const std::vector<double> all = fit_distances(scene.cloud, scene.skeleton);
-  // ceil(3001 / 1000) = 4: points 0, 4, 8, ... 3000.
+  // ceil(3001 / 1000) = 4: about one point in four.
   const std::vector<double> sampled = sampled_fit_distances(scene.cloud, scene.skeleton, {}, 1000);
   ASSERT_EQ(sampled.size(), all.size());
   std::size_t scored = 0;
   for (std::size_t i = 0; i < all.size(); ++i) {
-    if (i % 4 == 0) {
+    if (in_fit_sample(i, 4)) {
       EXPECT_EQ(sampled[i], all[i]) << i;
       ++scored;
     } else {
       EXPECT_TRUE(std::isnan(sampled[i])) << i;
     }
   }
-  EXPECT_EQ(scored, 751u);
+  EXPECT_NEAR(static_cast<double>(scored), 750.0, 75.0);
+}
+
+TEST(SampledFitDistances, TheSampleIsNotAStrideOfTheFileOrder) {
+  // A file of scan lines 8 points long: every 4th point would sit in two columns only.
+  std::size_t column_counts[8] = {};
+  for (std::size_t i = 0; i < 8000; ++i) {
+    if (in_fit_sample(i, 4)) ++column_counts[i % 8];
+  }
+  for (std::size_t count : column_counts) EXPECT_NEAR(static_cast<double>(count), 250.0, 60.0);
+  EXPECT_TRUE(in_fit_sample(12345, 1));
+  EXPECT_TRUE(in_fit_sample(12345, 0));
 }
 
 TEST(SampledFitDistances, SummaryOfTheSampleIsCloseToThatOfAllPoints) {
@@ -60,7 +71,7 @@ TEST(SampledFitDistances, SummaryOfTheSampleIsCloseToThatOfAllPoints) {
   const FitScore all = summarize_fit(fit_distances(scene.cloud, scene.skeleton));
   const FitScore sample =
       summarize_fit(sampled_fit_distances(scene.cloud, scene.skeleton, {}, 20000));
-  EXPECT_EQ(sample.point_count, 20000u);
+  EXPECT_NEAR(static_cast<double>(sample.point_count), 20000.0, 1000.0);
   EXPECT_NEAR(sample.median_r, all.median_r, 0.05 * all.median_r);
   EXPECT_NEAR(sample.p95_r, all.p95_r, 0.05 * all.p95_r);
 }
@@ -91,7 +102,7 @@ TEST(SampledFitDistances, PipelineScoresAtMostTheLimit) {
   params.fit_point_limit = 2000;
   const Result result = extract_skeleton(scene.cloud, params);
   ASSERT_TRUE(result.has_fit);
-  EXPECT_EQ(result.fit.point_count, 2000u);
+  EXPECT_NEAR(static_cast<double>(result.fit.point_count), 2000.0, 200.0);
   params.fit_point_limit = 0;
   EXPECT_EQ(extract_skeleton(scene.cloud, params).fit.point_count, scene.cloud.size());
 }

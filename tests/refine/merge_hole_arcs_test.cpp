@@ -160,6 +160,33 @@ TEST(MergeHoleArcs, TheArmsOfARealForkStay) {
   }
 }
 
+TEST(MergeHoleArcs, PointsOfAnotherComponentCloseNoRing) {
+  // The big arc's points in the hole belong to a second component's chain instead (levels
+  // count from each component's first, so its levels have the same numbers): the small arc's
+  // ring is then closed only by another component's points, which says nothing of its tube.
+  Scene s = ring_cut_by_holes();
+  const std::size_t tree_nodes = s.skeleton.size();
+  std::vector<std::int32_t> copy_of(tree_nodes, -1);
+  std::int32_t previous = -1;
+  for (std::size_t i = 0; i < tree_nodes; ++i) {
+    const SkeletonNode n = s.skeleton.nodes[i];
+    const bool in_hole = n.position.z > 3.0 + 1e-9 && n.position.z <= 5.0 + 1e-9;
+    if (!in_hole || std::atan2(n.position.y, n.position.x) >= 0.0) continue;  // the big arc
+    previous = s.add_node(n.position, n.radius, previous, n.level);
+    s.skeleton.nodes.back().component = 1;
+    copy_of[i] = previous;
+  }
+  ASSERT_EQ(s.skeleton.size(), tree_nodes + 10);
+  for (std::int32_t& owner : s.node) {
+    if (owner >= 0 && static_cast<std::size_t>(owner) < tree_nodes && copy_of[owner] >= 0)
+      owner = copy_of[static_cast<std::size_t>(owner)];
+  }
+  const std::size_t before = s.skeleton.size();
+  s.merge();
+  EXPECT_EQ(s.skeleton.size(), before);
+  EXPECT_EQ(branch_node_count(s.skeleton), 1u);
+}
+
 TEST(MergeHoleArcs, LabelsOfAnotherSizeChangeNothing) {
   Scene s = ring_cut_by_holes();
   const std::size_t before = s.skeleton.size();
