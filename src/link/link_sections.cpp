@@ -105,10 +105,9 @@ namespace detail {
 std::uint32_t section_below(std::uint32_t vertex, std::uint32_t level, const LevelSets& levels,
                             const Sections& sections, const GeodesicField& field,
                             const TreeEdgeCrossings& index) {
-  return walk_down(vertex, level, levels, sections, field,
-                   [&index](std::uint32_t l, std::uint32_t p, std::uint32_t w) {
-                     return index.find(l, p, w);
-                   });
+  return walk_down(
+      vertex, level, levels, sections, field,
+      [&index](std::uint32_t l, std::uint32_t p, std::uint32_t w) { return index.find(l, p, w); });
 }
 
 }  // namespace detail

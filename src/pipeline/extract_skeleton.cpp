@@ -411,9 +411,8 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
                                      [](const SkeletonNode& node) { return node.radius > 0.0; });
   if (params.compute_fit && has_tubes) {
     progress.starting("fit");
-    result.labels.fit_distance =
-        sampled_fit_distances(input, skeleton, result.labels.node,
-                              static_cast<std::size_t>(params.fit_point_limit));
+    result.labels.fit_distance = sampled_fit_distances(
+        input, skeleton, result.labels.node, static_cast<std::size_t>(params.fit_point_limit));
     result.fit = summarize_fit(result.labels.fit_distance);
     result.has_fit = true;
     clock.done("fit");

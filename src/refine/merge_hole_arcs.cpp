@@ -109,8 +109,7 @@ LevelRing level_ring(const Skeleton& skeleton, const PointCloud& cloud, const Po
     if (vertex_level[v] == node.level) ring.points.push_back(cloud.points[v]);
   }
   ring.own = ring.points.size();
-  if (node.level < 0 || static_cast<std::size_t>(node.level) >= groups.of_level.size())
-    return ring;
+  if (node.level < 0 || static_cast<std::size_t>(node.level) >= groups.of_level.size()) return ring;
   std::vector<std::int32_t> owners;
   const double reach = (kMaxCentreOffset + 1.0) * radius;
   for (std::uint32_t v : groups.of_level[static_cast<std::size_t>(node.level)]) {
@@ -220,10 +219,11 @@ std::vector<std::int32_t> merge_round(Skeleton& skeleton, const PointCloud& clou
     if (merge.arc.empty()) continue;
     // An arc whose sections took in another arc this round, or that would join one merged
     // away, waits for the next round, when the tree shows what is left of it.
-    const bool settled =
-        std::none_of(merge.arc.begin(), merge.arc.end(), [&](std::size_t a) { return changed[a]; }) &&
-        std::all_of(merge.into.begin(), merge.into.end(),
-                    [&](std::int64_t b) { return b < 0 || keep[static_cast<std::size_t>(b)]; });
+    const bool settled = std::none_of(merge.arc.begin(), merge.arc.end(),
+                                      [&](std::size_t a) { return changed[a]; }) &&
+                         std::all_of(merge.into.begin(), merge.into.end(), [&](std::int64_t b) {
+                           return b < 0 || keep[static_cast<std::size_t>(b)];
+                         });
     if (!settled) continue;
     any = true;
     for (std::size_t k = 0; k < merge.arc.size(); ++k) {

@@ -22,7 +22,8 @@ void expect_same_as_search(const test::Stages& s) {
     for (std::uint32_t level = s.levels.component_first_level[component];
          level < s.levels.component_first_level[component + 1]; ++level) {
       const std::uint32_t expected = s.levels.find_crossing(level, p, w);
-      ASSERT_EQ(index.find(level, p, w), expected) << "level " << level << " edge " << p << "-" << w;
+      ASSERT_EQ(index.find(level, p, w), expected)
+          << "level " << level << " edge " << p << "-" << w;
       found += expected != kNoVertex ? 1 : 0;
     }
   }
@@ -32,8 +33,8 @@ void expect_same_as_search(const test::Stages& s) {
 TEST(TreeEdgeCrossings, AnswersAsTheSearchOnATree) {
   test::SampleOptions options;
   options.point_count = 3000;
-  expect_same_as_search(
-      test::run_stages(test::sample_tube_surface(test::random_tree({}), options), test::lowest_z()));
+  expect_same_as_search(test::run_stages(test::sample_tube_surface(test::random_tree({}), options),
+                                         test::lowest_z()));
 }
 
 TEST(TreeEdgeCrossings, AnswersAsTheSearchWhereEdgesCrossSeveralLevels) {
