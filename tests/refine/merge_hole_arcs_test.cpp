@@ -53,20 +53,26 @@ std::vector<Vec3> arc(double z, double from, double to, int ring_points = kRingP
   return out;
 }
 
+/// Whole rings of radius 1 around the z axis, one node each on the axis, from level `lvl` up
+/// to height `top`, chained from `parent`; returns the last node and leaves `lvl` past it.
+std::int32_t add_whole_rings(Scene& s, std::int32_t parent, int& lvl, double top,
+                             int ring_points = kRingPoints) {
+  for (; lvl * kStep <= top + 1e-9; ++lvl) {
+    const double z = lvl * kStep;
+    parent = s.add_node({0, 0, z}, 1.0, parent, lvl);
+    for (const Vec3& p : arc(z, 0.0, 2.0 * kPi, ring_points)) s.add_point(p, parent, lvl);
+  }
+  return parent;
+}
+
 /// A tube of radius 1 up the z axis, levels every kStep from z = 0, with holes between z = 3
 /// and z = 5 that cut each ring into the arcs [0, 4) and [4, 2 pi) radians: the tree has a
 /// branch node at z = 3, a leaf for the small arc that ends at z = 5, and the big arc's chain
 /// that runs on as the whole ring up to z = 10. Each arc's node sits at its barycenter.
 Scene ring_cut_by_holes(int ring_points = kRingPoints) {
   Scene s;
-  std::int32_t at = -1;
   int lvl = 0;
-  for (; lvl * kStep <= 3.0 + 1e-9; ++lvl) {
-    const double z = lvl * kStep;
-    at = s.add_node({0, 0, z}, 1.0, at, lvl);
-    for (const Vec3& p : arc(z, 0.0, 2.0 * kPi, ring_points)) s.add_point(p, at, lvl);
-  }
-  const std::int32_t branch = at;
+  const std::int32_t branch = add_whole_rings(s, -1, lvl, 3.0, ring_points);
   std::int32_t small = branch;
   std::int32_t big = branch;
   for (; lvl * kStep <= 5.0 + 1e-9; ++lvl) {
@@ -78,11 +84,7 @@ Scene ring_cut_by_holes(int ring_points = kRingPoints) {
     big = s.add_node(centroid(b), 0.6, big, lvl);
     for (const Vec3& p : b) s.add_point(p, big, lvl);
   }
-  for (; lvl * kStep <= 10.0 + 1e-9; ++lvl) {
-    const double z = lvl * kStep;
-    big = s.add_node({0, 0, z}, 1.0, big, lvl);
-    for (const Vec3& p : arc(z, 0.0, 2.0 * kPi, ring_points)) s.add_point(p, big, lvl);
-  }
+  add_whole_rings(s, big, lvl, 10.0, ring_points);
   return s;
 }
 
@@ -121,14 +123,8 @@ TEST(MergeHoleArcs, ArcsOfARingCutByHolesBecomeOneChainOnTheAxis) {
 /// from the vertical, one 3 long (a leaf), the other 8.
 Scene real_fork() {
   Scene s;
-  std::int32_t at = -1;
   int lvl = 0;
-  for (; lvl * kStep <= 3.0 + 1e-9; ++lvl) {
-    const double z = lvl * kStep;
-    at = s.add_node({0, 0, z}, 1.0, at, lvl);
-    for (const Vec3& p : arc(z, 0.0, 2.0 * kPi)) s.add_point(p, at, lvl);
-  }
-  const std::int32_t branch = at;
+  const std::int32_t branch = add_whole_rings(s, -1, lvl, 3.0);
   const int first_arm_level = lvl;
   for (const auto& [side, length] : {std::pair{1.0, 3.0}, std::pair{-1.0, 8.0}}) {
     const Vec3 axis{side * std::sin(kPi / 6), 0.0, std::cos(kPi / 6)};
