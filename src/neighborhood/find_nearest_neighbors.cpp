@@ -153,7 +153,7 @@ NearestNeighborLists find_nearest_neighbors(const PointCloud& cloud, std::size_t
   NearestNeighborLists lists;
   lists.row_length = k;
   const std::size_t n = cloud.size();
-  lists.indices.assign(n * k, 0);
+  lists.indices.resize(n * k);  // every row is written below
   if (n == 0 || k == 0) return lists;
   auto tree =
       std::make_shared<const MortonOctree>(build_morton_octree(cloud.points, kNeighborLeafSize));
@@ -183,7 +183,7 @@ NearestNeighborLists find_nearest_neighbors_of(const MortonOctree& tree,
                                                std::size_t k) {
   NearestNeighborLists lists;
   lists.row_length = k;
-  lists.indices.assign(queries.size() * k, 0);
+  lists.indices.resize(queries.size() * k);  // every query's row is written below
   if (queries.empty() || k == 0) return lists;
   // The queries by sorted slot, each with its row, then cut at the leaves' boundaries.
   std::vector<std::uint32_t> slot_of_input(tree.size());

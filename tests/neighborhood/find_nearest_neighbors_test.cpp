@@ -120,7 +120,8 @@ TEST(FindNearestNeighbors, TooFewPointsPadWithSelf) {
   PointCloud cloud;
   cloud.points = {{0, 0, 0}, {1, 0, 0}, {3, 0, 0}};
   const NearestNeighborLists lists = find_nearest_neighbors(cloud, 4);
-  EXPECT_EQ(lists.indices, (std::vector<std::uint32_t>{1, 2, 0, 0, 0, 2, 1, 1, 1, 0, 2, 2}));
+  EXPECT_EQ(std::vector<std::uint32_t>(lists.indices.begin(), lists.indices.end()),
+            (std::vector<std::uint32_t>{1, 2, 0, 0, 0, 2, 1, 1, 1, 0, 2, 2}));
   EXPECT_TRUE(find_nearest_neighbors(PointCloud{}, 5).indices.empty());
 }
 
