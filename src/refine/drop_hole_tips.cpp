@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "geoskel/refine_skeleton.hpp"
+#include "refine/node_vertices.hpp"
 #include "refine/skeleton_children.hpp"
 #include "refine/skeleton_runs.hpp"
 
@@ -50,28 +51,6 @@ std::vector<double> heights(const Skeleton& skeleton) {
   return height;
 }
 
-/// The vertices of each node, in compressed rows.
-struct NodeVertices {
-  std::vector<std::uint32_t> start;
-  std::vector<std::uint32_t> vertices;
-
-  NodeVertices(std::span<const std::int32_t> vertex_node, std::size_t node_count)
-      : start(node_count + 1, 0) {
-    for (std::int32_t node : vertex_node) {
-      if (node >= 0 && static_cast<std::size_t>(node) < node_count)
-        ++start[static_cast<std::size_t>(node) + 1];
-    }
-    for (std::size_t i = 0; i < node_count; ++i) start[i + 1] += start[i];
-    vertices.resize(start.back());
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t v = 0; v < vertex_node.size(); ++v) {
-      const std::int32_t node = vertex_node[v];
-      if (node >= 0 && static_cast<std::size_t>(node) < node_count)
-        vertices[fill[static_cast<std::size_t>(node)]++] = static_cast<std::uint32_t>(v);
-    }
-  }
-};
-
 /// Distances along the tree from `from` to the nodes within `reach` of it (stamp = from; the
 /// others keep an older stamp), by a Dijkstra over parent and child edges that stops there.
 void distances_within(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
@@ -106,7 +85,7 @@ std::vector<std::int32_t> drop_hole_tips(Skeleton& skeleton, const NeighborhoodG
   std::vector<bool> keep(count, true);
   if (vertex_node.size() != graph.vertex_count()) return keep_nodes(skeleton, keep);
   const detail::SkeletonChildren kids(skeleton);
-  const NodeVertices members(vertex_node, count);
+  const detail::NodeVertices members(vertex_node, count);
   const std::vector<double> height = heights(skeleton);
   std::vector<std::int64_t> stamp(count, -1);
   std::vector<double> tree_distance(count, 0.0);

@@ -12,6 +12,7 @@
 
 #include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
+#include "refine/node_vertices.hpp"
 #include "refine/skeleton_children.hpp"
 #include "refine/skeleton_runs.hpp"
 #include "sections/fit_section_circle.hpp"
@@ -38,26 +39,28 @@ constexpr int kMaxRounds = 4;
 // none, and the suite's tree d5 s2 / holes keeps one false branch, its twigs too thin).
 constexpr double kMaxSpacingToRadius = 0.25;
 
-/// The points of every node and of every level, by index into the cloud.
+/// The points of every node and of every level, by index into the cloud; only points with
+/// both a node and a level.
 struct PointGroups {
-  std::vector<std::vector<std::uint32_t>> of_node;
-  std::vector<std::vector<std::uint32_t>> of_level;
+  detail::NodeVertices of_node;
+  detail::NodeVertices of_level;
 };
 
 PointGroups point_groups(std::span<const std::int32_t> vertex_node,
                          std::span<const std::int32_t> vertex_level, std::size_t node_count) {
-  PointGroups groups;
-  groups.of_node.resize(node_count);
+  std::vector<std::int32_t> node_key(vertex_node.size(), -1);
+  std::vector<std::int32_t> level_key(vertex_node.size(), -1);
+  std::int32_t top_level = -1;
   for (std::size_t v = 0; v < vertex_node.size(); ++v) {
     const std::int32_t node = vertex_node[v];
     const std::int32_t level = vertex_level[v];
     if (node < 0 || static_cast<std::size_t>(node) >= node_count || level < 0) continue;
-    groups.of_node[static_cast<std::size_t>(node)].push_back(static_cast<std::uint32_t>(v));
-    if (static_cast<std::size_t>(level) >= groups.of_level.size())
-      groups.of_level.resize(static_cast<std::size_t>(level) + 1);
-    groups.of_level[static_cast<std::size_t>(level)].push_back(static_cast<std::uint32_t>(v));
+    node_key[v] = node;
+    level_key[v] = level;
+    top_level = std::max(top_level, level);
   }
-  return groups;
+  return {detail::NodeVertices(node_key, node_count),
+          detail::NodeVertices(level_key, static_cast<std::size_t>(top_level + 1))};
 }
 
 /// The tube's radius at a split: the median over the branch above it, whose rings are whole
@@ -105,14 +108,15 @@ LevelRing level_ring(const Skeleton& skeleton, const PointCloud& cloud, const Po
   const SkeletonNode& node = skeleton.nodes[index];
   LevelRing ring;
   // A smoothed skeleton's node may hold points of several levels, or none.
-  for (std::uint32_t v : groups.of_node[index]) {
+  for (std::uint32_t v : groups.of_node.of(index)) {
     if (vertex_level[v] == node.level) ring.points.push_back(cloud.points[v]);
   }
   ring.own = ring.points.size();
-  if (node.level < 0 || static_cast<std::size_t>(node.level) >= groups.of_level.size()) return ring;
+  if (node.level < 0 || static_cast<std::size_t>(node.level) >= groups.of_level.row_count())
+    return ring;
   std::vector<std::int32_t> owners;
   const double reach = (kMaxCentreOffset + 1.0) * radius;
-  for (std::uint32_t v : groups.of_level[static_cast<std::size_t>(node.level)]) {
+  for (std::uint32_t v : groups.of_level.of(static_cast<std::size_t>(node.level))) {
     const std::int32_t owner = vertex_node[v];
     if (in_leaf[static_cast<std::size_t>(owner)]) continue;
     if (skeleton.nodes[static_cast<std::size_t>(owner)].component != node.component) continue;
@@ -149,8 +153,8 @@ double mean_spacing(const std::vector<std::size_t>& nodes, const PointGroups& gr
   double sum = 0.0;
   std::size_t count = 0;
   for (std::size_t node : nodes) {
-    for (std::uint32_t v : groups.of_node[node]) sum += spacing[v];
-    count += groups.of_node[node].size();
+    for (std::uint32_t v : groups.of_node.of(node)) sum += spacing[v];
+    count += groups.of_node.of(node).size();
   }
   return count > 0 ? sum / static_cast<double>(count) : 0.0;
 }
