@@ -124,10 +124,11 @@ struct Params {
   bool compute_fit = true;
   /// The fit is scored on about this many points at most: a larger cloud on a fixed sample of
   /// one point in m (m = ceil(points / limit), see sampled_fit_distances), the others'
-  /// PointLabels::fit_distance NaN. Its median and 95th percentile from a million points are
-  /// within a few hundredths of a percent of those of all of them, at a tenth of the cost at
-  /// ten million points. 0 scores every point.
-  int fit_point_limit = 1000000;
+  /// PointLabels::fit_distance NaN. On the benchmark trees (1M and 3M points) the summary of a
+  /// quarter of a million points had its median within 1 % and its 95th percentile within
+  /// 0.2 % of those of all the points, at a third of the cost at 1M and a seventh at 3M.
+  /// 0 scores every point.
+  int fit_point_limit = 250000;
   /// Worker threads; 0 uses every core. The output does not depend on it.
   int threads = 0;
 };
