@@ -42,6 +42,33 @@ TEST(RadixHeap, PopsInTheOrderOfAPriorityQueueOnPairs) {
   EXPECT_GT(pops, 20000u);
 }
 
+TEST(RadixHeap, KeysAlikeInTheirHighBitsPopInFullOrder) {
+  // Steps far below the 20 mantissa bits that pick a bucket: these keys share bucket 0 and
+  // must still pop by their whole value, with pushes landing between keys already waiting.
+  test::DeterministicRandom random(5);
+  RadixHeap heap;
+  std::priority_queue<std::pair<double, std::uint32_t>,
+                      std::vector<std::pair<double, std::uint32_t>>, std::greater<>>
+      reference;
+  heap.push(1000.0, 0);
+  reference.emplace(1000.0, 0);
+  std::size_t pops = 0;
+  while (!reference.empty()) {
+    const auto expected = reference.top();
+    reference.pop();
+    ASSERT_EQ(heap.pop(), expected) << "pop " << pops;
+    if (++pops > 5000) continue;
+    for (std::uint64_t p = 0; p < 2; ++p) {
+      const double step = expected.first * 1e-12 * static_cast<double>(random.index(1000));
+      const double key = expected.first + (random.index(10) == 0 ? 1.0 : step);
+      const auto value = static_cast<std::uint32_t>(random.index(20));
+      heap.push(key, value);
+      reference.emplace(key, value);
+    }
+  }
+  EXPECT_TRUE(heap.empty());
+}
+
 TEST(RadixHeap, EqualKeysPopSmallestValueFirst) {
   RadixHeap heap;
   for (std::uint32_t v : {5u, 2u, 9u, 2u, 0u}) heap.push(1.5, v);
