@@ -3,18 +3,21 @@
 #include <cstdint>
 #include <vector>
 
+#include "geoskel/default_init_allocator.hpp"
 #include "geoskel/geodesic_field.hpp"
 #include "geoskel/neighborhood_graph.hpp"
 
 namespace geoskel {
 
 /// One point of a level set: where a graph edge crosses the level's distance d_i, the distance
-/// map being linear along the edge (paper §4). d(lower) < d_i <= d(upper).
+/// map being linear along the edge (paper §4). d(lower) < d_i <= d(upper). A plain struct
+/// without default member values, so that LevelSets::crossings can be sized without a serial
+/// zero fill; `Crossing{}` is all zeros, a bare `Crossing c;` is uninitialised.
 struct Crossing {
-  std::uint32_t lower = 0;   ///< endpoint nearer the source
-  std::uint32_t upper = 0;   ///< endpoint farther from the source
-  float t = 0.0F;            ///< the crossing is lerp(points[lower], points[upper], t)
-  float edge_length = 0.0F;  ///< length of the edge, the local sampling distance
+  std::uint32_t lower;  ///< endpoint nearer the source
+  std::uint32_t upper;  ///< endpoint farther from the source
+  float t;              ///< the crossing is lerp(points[lower], points[upper], t)
+  float edge_length;    ///< length of the edge, the local sampling distance
 };
 
 /// The k level sets S_1..S_k of every connected component, all components' levels concatenated:
@@ -25,7 +28,10 @@ struct LevelSets {
   std::vector<std::uint32_t> component_first_level;  ///< size components + 1
   std::vector<std::uint32_t> offsets;                ///< size levels + 1: crossings of level L are
                                                      ///< crossings[offsets[L] .. offsets[L + 1])
-  std::vector<Crossing> crossings;                   ///< by level, then by (lower, upper)
+  /// By level, then by (lower, upper). Written by all threads at once into storage that was
+  /// not zeroed first: at 1M points the zero fill took 0.2 s of one thread (first touches of
+  /// fresh pages), a tenth of the run.
+  std::vector<Crossing, DefaultInitAllocator<Crossing>> crossings;
 
   std::size_t level_count() const { return values.size(); }
   /// Index of the crossing of edge (lower, upper) with level `level`, or kNoVertex.

@@ -21,10 +21,10 @@ namespace geoskel::detail {
 /// (once to count, once to write, when make is called). Fills offsets (bucket_count + 1
 /// entries) and items, and returns the number of items. Above max_items it fills nothing but
 /// the count, for the caller to refuse.
-template <class Item, class EmitRange>
+template <class Item, class Allocator, class EmitRange>
 std::uint64_t bucket_in_order(std::size_t size, std::size_t bucket_count,
                               const EmitRange& emit_range, std::vector<std::uint64_t>& offsets,
-                              std::vector<Item>& items, std::uint64_t max_items) {
+                              std::vector<Item, Allocator>& items, std::uint64_t max_items) {
   const auto runs = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   const auto signed_runs = static_cast<std::int64_t>(runs);
   auto run_begin = [&](std::size_t run) { return size * run / runs; };

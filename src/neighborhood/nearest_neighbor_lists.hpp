@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "detail/default_init_allocator.hpp"
+#include "geoskel/default_init_allocator.hpp"
 #include "geoskel/neighborhood_graph.hpp"
 #include "geoskel/point_cloud.hpp"
 

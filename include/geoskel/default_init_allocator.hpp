@@ -2,8 +2,8 @@
 
 // A std::vector allocator that leaves elements of trivial types uninitialised where the vector
 // would value-initialise them (resize, the size constructor). For arrays that a parallel loop
-// then fills completely: their pages are first touched by the threads that write them, not by
-// one thread's zero fill. On the VM measured, the first touch of fresh memory costs 3.3 s a GB
+// then fills completely (the kNN lists, LevelSets::crossings): their pages are first touched
+// by the threads that write them, not by one thread's zero fill. On the VM measured, the first touch of fresh memory costs 3.3 s a GB
 // from one thread and 1.5 s from two. Written here because the standard library has no such
 // allocator; it is the usual allocator-aware construct() override and nothing more.
 
@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <utility>
 
-namespace geoskel::detail {
+namespace geoskel {
 
 template <class T, class Base = std::allocator<T>>
 class DefaultInitAllocator : public Base {
@@ -38,4 +38,4 @@ class DefaultInitAllocator : public Base {
   }
 };
 
-}  // namespace geoskel::detail
+}  // namespace geoskel
