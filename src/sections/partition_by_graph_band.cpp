@@ -12,15 +12,17 @@
 
 #include "detail/parallel_buckets.hpp"
 #include "detail/union_find.hpp"
+#include "geoskel/default_init_allocator.hpp"
 #include "sections/level_partition.hpp"
 
 namespace geoskel::detail {
 namespace {
 
-/// Per level, the sorted vertices of its band (CSR).
+/// Per level, the sorted vertices of its band (CSR). The vertices are written by all threads
+/// at once, so they are not zero-filled first (each vertex is in about 2 x cut_factor bands).
 struct BandMembers {
   std::vector<std::uint64_t> offsets;
-  std::vector<std::uint32_t> vertices;
+  std::vector<std::uint32_t, DefaultInitAllocator<std::uint32_t>> vertices;
 };
 
 BandMembers band_members(const GeodesicField& field, const LevelSets& levels,
