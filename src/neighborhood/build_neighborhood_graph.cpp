@@ -2,6 +2,7 @@
 // automatic choice of n from connectivity.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -173,49 +174,67 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
   auto neighbor = [&](std::size_t i, std::size_t r) {
     return lists.indices[i * lists.row_length + r];
   };
-  std::vector<std::uint64_t> degree(count, 0);
-  for (std::size_t i = 0; i < count; ++i) {
+  const auto signed_count = static_cast<std::int64_t>(count);
+  // Row i holds i's own kept edges first, then the edges added to it from other rows
+  // (reversed ones and bridges). Both parts are filled from all threads: the own part without
+  // contention, the added part through an atomic cursor per row. The order inside a row is
+  // then arbitrary, and the row sort below makes it the same whatever the threads did.
+  std::vector<std::uint32_t> own(count, 0);
+  std::vector<std::uint32_t> added(count, 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto i = static_cast<std::size_t>(s);
     for (std::size_t r = 0; r < order; ++r) {
       const char kind = edges.kind[i * order + r];
       if (kind == DirectedEdges::kCut) continue;
-      ++degree[i];
-      if (kind == DirectedEdges::kKeptAndReversed) ++degree[neighbor(i, r)];
+      ++own[i];
+      if (kind == DirectedEdges::kKeptAndReversed)
+        std::atomic_ref<std::uint32_t>(added[neighbor(i, r)])
+            .fetch_add(1, std::memory_order_relaxed);
     }
   }
   for (const auto& [i, j] : bridges) {
-    ++degree[i];
-    ++degree[j];
-  }
-  std::uint64_t total = 0;
-  for (std::uint64_t d : degree) total += d;
-  if (total > 0xFFFFFFF0ull) {
-    throw Error(ErrorKind::kLimit, "neighborhood graph too large for 32-bit indices");
+    ++added[i];
+    ++added[j];
   }
   NeighborhoodGraph graph;
   graph.neighbor_count = n;
   graph.offsets.assign(count + 1, 0);
-  for (std::size_t i = 0; i < count; ++i)
-    graph.offsets[i + 1] = graph.offsets[i] + static_cast<std::uint32_t>(degree[i]);
-  graph.targets.resize(graph.offsets[count]);
-  // degree becomes the fill position of each row.
-  for (std::size_t i = 0; i < count; ++i) degree[i] = graph.offsets[i];
+  std::uint64_t total = 0;
   for (std::size_t i = 0; i < count; ++i) {
+    total += std::uint64_t{own[i]} + added[i];
+    if (total > 0xFFFFFFF0ull) {
+      throw Error(ErrorKind::kLimit, "neighborhood graph too large for 32-bit indices");
+    }
+    graph.offsets[i + 1] = static_cast<std::uint32_t>(total);
+  }
+  graph.targets.resize(graph.offsets[count]);
+  // added becomes the fill position of each row's added part.
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    added[i] = graph.offsets[i] + own[i];
+    std::uint32_t next = graph.offsets[i];
     for (std::size_t r = 0; r < order; ++r) {
-      const char kind = edges.kind[i * order + r];
-      if (kind == DirectedEdges::kCut) continue;
-      const std::uint32_t j = neighbor(i, r);
-      graph.targets[degree[i]++] = j;
-      if (kind == DirectedEdges::kKeptAndReversed)
-        graph.targets[degree[j]++] = static_cast<std::uint32_t>(i);
+      if (edges.kind[i * order + r] != DirectedEdges::kCut) graph.targets[next++] = neighbor(i, r);
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    for (std::size_t r = 0; r < order; ++r) {
+      if (edges.kind[i * order + r] != DirectedEdges::kKeptAndReversed) continue;
+      const std::uint32_t slot = std::atomic_ref<std::uint32_t>(added[neighbor(i, r)])
+                                     .fetch_add(1, std::memory_order_relaxed);
+      graph.targets[slot] = static_cast<std::uint32_t>(i);
     }
   }
   for (const auto& [i, j] : bridges) {
-    graph.targets[degree[i]++] = j;
-    graph.targets[degree[j]++] = i;
+    graph.targets[added[i]++] = j;
+    graph.targets[added[j]++] = i;
   }
   sort_and_deduplicate_rows(graph.offsets, graph.targets);
   graph.lengths.resize(graph.targets.size());
-  const auto signed_count = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
     const auto i = static_cast<std::size_t>(s);
