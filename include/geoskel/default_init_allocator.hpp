@@ -3,9 +3,10 @@
 // A std::vector allocator that leaves elements of trivial types uninitialised where the vector
 // would value-initialise them (resize, the size constructor). For arrays that a parallel loop
 // then fills completely (the kNN lists, LevelSets::crossings): their pages are first touched
-// by the threads that write them, not by one thread's zero fill. On the VM measured, the first touch of fresh memory costs 3.3 s a GB
-// from one thread and 1.5 s from two. Written here because the standard library has no such
-// allocator; it is the usual allocator-aware construct() override and nothing more.
+// by the threads that write them, not by one thread's zero fill. On the VM measured, the first
+// touch of fresh memory costs 3.3 s a GB from one thread and 1.5 s from two. Written here because
+// the standard library has no such allocator; it is the usual allocator-aware construct() override
+// and nothing more.
 
 #include <memory>
 #include <new>

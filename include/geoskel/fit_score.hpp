@@ -62,8 +62,8 @@ bool in_fit_sample(std::size_t index, std::size_t stride);
 
 /// fit_distances on a sample of `cloud` only, about max_points points (in_fit_sample with
 /// stride ceil(size / max_points)), and NaN for the others; every point when max_points is 0
-/// or at least the size. A summary of a quarter of a million such points estimates that of all of them
-/// closely, for a fraction of the cost on a larger cloud. near_node as above (or empty).
+/// or at least the size. A summary of a quarter of a million such points estimates that of all of
+/// them closely, for a fraction of the cost on a larger cloud. near_node as above (or empty).
 std::vector<double> sampled_fit_distances(const PointCloud& cloud, const Skeleton& skeleton,
                                           std::span<const std::int32_t> near_node,
                                           std::size_t max_points);
