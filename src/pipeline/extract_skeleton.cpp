@@ -25,6 +25,7 @@
 #include "neighborhood/nearest_neighbor_lists.hpp"
 #include "outliers/find_outliers_in_lists.hpp"
 #include "pipeline/label_points.hpp"
+#include "sections/fit_arcs_along_chains.hpp"
 
 namespace geoskel {
 namespace {
@@ -368,6 +369,12 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
   progress.starting("link");
 
   Skeleton skeleton = link_sections(levels, sections, field);
+  // Short arcs (a branch seen from one side) are found on the linked chains, and their nodes
+  // move to the arcs' centres once the topology is settled (after refine and the holes), so
+  // that pruning, branch placement and the hole tests see the same skeleton as without them.
+  const std::vector<detail::ArcCentre> arcs =
+      params.fit_circles ? detail::fit_arcs_along_chains(cloud, levels, sections, skeleton)
+                         : std::vector<detail::ArcCentre>{};
   clock.done("link");
   progress.starting("refine");
 
@@ -388,15 +395,18 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
   PointLabels labels =
       detail::label_points(field, components, levels, sections, section_node, component_node);
   // With --keep-loops the facing tips are where loops close, and the loops are kept instead.
+  std::vector<std::int32_t> linked_to_final = remap;
   if (params.drop_hole_tips && !params.keep_loops) {
-    auto relabel = [&labels](const std::vector<std::int32_t>& map) {
+    auto relabel = [&labels, &linked_to_final](const std::vector<std::int32_t>& map) {
       for (std::int32_t& node : labels.node) {
         if (node >= 0) node = map[static_cast<std::size_t>(node)];
       }
+      linked_to_final = compose_node_maps(linked_to_final, map);
     };
     relabel(merge_hole_arcs(skeleton, cloud, graph, labels.node, labels.level));
     relabel(drop_hole_tips(skeleton, graph, labels.node));
   }
+  if (!arcs.empty()) detail::move_nodes_to_arc_centres(arcs, linked_to_final, skeleton);
   clock.done("labels");
   // After refine, so that pruning, branch placement and smoothing only ever see a tree.
   if (params.keep_loops) {

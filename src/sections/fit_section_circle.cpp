@@ -20,10 +20,11 @@ constexpr double kMaxRadiusOverSpread = 1.6;
 // radius (noise of 10 % of r stays well below this; a figure-eight of two merged rings does not).
 constexpr double kMaxMedianDeviation = 0.12;
 constexpr std::size_t kMinPoints = 8;
-
-}  // namespace
-
-SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread) {
+// An arc fit (fit_section_arc) may have a radius up to this many times the spread: about a
+// 90-degree arc. It is trusted only where its neighbours along the tube agree with it.
+constexpr double kMaxArcRadiusOverSpread = 3.0;
+SectionCircle fit_circle(std::span<const Vec3> points, Vec3 barycenter, double spread,
+                         double max_radius_over_spread) {
   SectionCircle out{barycenter, spread, false};
   if (points.size() < kMinPoints || !(spread > 0.0)) return out;
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
@@ -50,7 +51,7 @@ SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, 
   if (!std::isfinite(radius_squared) || radius_squared <= 0.0) return out;
   const double radius = std::sqrt(radius_squared);
   const Eigen::Vector3d shift = abc(0) * u + abc(1) * v;
-  if (radius > kMaxRadiusOverSpread * spread || shift.norm() > radius) return out;
+  if (radius > max_radius_over_spread * spread || shift.norm() > radius) return out;
   const Vec3 centre{barycenter.x + shift.x(), barycenter.y + shift.y(), barycenter.z + shift.z()};
   std::vector<double> distances;
   distances.reserve(points.size());
@@ -60,6 +61,16 @@ SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, 
   for (double d : distances) deviations.push_back(std::abs(d - radius));
   if (median_in_place(deviations) > kMaxMedianDeviation * radius) return out;
   return {centre, median_in_place(distances), true};
+}
+
+}  // namespace
+
+SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread) {
+  return fit_circle(points, barycenter, spread, kMaxRadiusOverSpread);
+}
+
+SectionCircle fit_section_arc(std::span<const Vec3> points, Vec3 barycenter, double spread) {
+  return fit_circle(points, barycenter, spread, kMaxArcRadiusOverSpread);
 }
 
 }  // namespace geoskel::detail

@@ -141,13 +141,14 @@ TEST(ExtractSkeleton, OutliersAreLeftOutAndCounted) {
 
 TEST(ExtractSkeleton, ATubeSeenFromOneSideKeepsItsAxis) {
   // A single scanner position sees half of every ring: the barycenter of a half ring lies
-  // 2r/pi = 0.64 r off the axis, the fitted circle's centre on it.
+  // 2r/pi = 0.64 r off the axis, the fitted circle's centre on it. Rings seen over less than
+  // about 140 degrees are moved onto their circles by fit_arcs_along_chains (0.26 r without).
   test::SampleOptions options;
   options.point_count = 20000;
   options.view_direction = {1.0, 0.3, 0.2};
   const auto shape = test::make_synthetic_shape("cylinder", test::cylinder(10.0, 1.0), options);
   const test::SkeletonScore fitted = run_and_score(shape);
-  EXPECT_LT(fitted.mean_distance_r, 0.35) << test::format_score(fitted);
+  EXPECT_LT(fitted.mean_distance_r, 0.2) << test::format_score(fitted);
   EXPECT_EQ(fitted.endpoints, 2u) << test::format_score(fitted);
   Params barycenters;
   barycenters.fit_circles = false;

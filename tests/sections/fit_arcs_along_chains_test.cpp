@@ -1,0 +1,166 @@
+#include "sections/fit_arcs_along_chains.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "sections/fit_section_circle.hpp"
+
+namespace geoskel::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kArcSpan = 100.0 * kPi / 180.0;  // too short for fit_section_circle
+constexpr std::size_t kArcPoints = 24;
+
+/// Levels along a straight tube on the z axis, one section per level unless a test adds
+/// more, each an arc of the ring seen from one side; the crossings sit on the points
+/// themselves (lower = upper, t = 0), and the linked skeleton is one chain.
+struct TubeScene {
+  PointCloud cloud;
+  LevelSets levels;
+  Sections sections;
+  Skeleton skeleton;
+
+  /// Adds a section of `count` points on the ring of `radius` around (0, 0, z) from angle
+  /// `first` over `span`, as split_sections leaves a section it did not trust: the centre at
+  /// the barycenter, the radius the median distance to it.
+  void add_section(std::uint32_t level, double z, double radius, double first, double span,
+                   std::size_t count) {
+    Section section;
+    section.level = level;
+    section.crossing_count = static_cast<std::uint32_t>(count);
+    std::vector<Vec3> points;
+    for (std::size_t i = 0; i < count; ++i) {
+      const double a = first + span * static_cast<double>(i) / static_cast<double>(count - 1);
+      points.push_back({radius * std::cos(a), radius * std::sin(a), z});
+    }
+    for (const Vec3& p : points) {
+      const auto index = static_cast<std::uint32_t>(cloud.points.size());
+      cloud.points.push_back(p);
+      levels.crossings.push_back(Crossing{index, index, 0.0F, 0.1F});
+      sections.crossing_section.push_back(static_cast<std::uint32_t>(sections.sections.size()));
+      section.centroid += p;
+    }
+    section.centroid = section.centroid / static_cast<double>(count);
+    section.centre = section.centroid;
+    std::vector<double> spread;
+    for (const Vec3& p : points) spread.push_back(distance(p, section.centroid));
+    std::nth_element(spread.begin(), spread.begin() + static_cast<std::ptrdiff_t>(count / 2),
+                     spread.end());
+    section.radius = spread[count / 2];
+    sections.sections.push_back(section);
+  }
+
+  /// One arc section per level, radius radius_of(level), linked into a chain, and at level
+  /// `split_level` also the rest of the ring split off (as by a hole), a section of its own.
+  template <class RadiusOf>
+  static TubeScene chain(std::uint32_t level_count, const RadiusOf& radius_of,
+                         std::uint32_t split_level = ~0U) {
+    TubeScene scene;
+    for (std::uint32_t l = 0; l < level_count; ++l) {
+      scene.add_section(l, 0.2 * l, radius_of(l), 0.3, kArcSpan, kArcPoints);
+      if (l == split_level)
+        scene.add_section(l, 0.2 * l, radius_of(l), 0.3 + kArcSpan + 0.5, 2.0, kArcPoints);
+    }
+    scene.finish();
+    return scene;
+  }
+
+ private:
+  void finish() {
+    const std::uint32_t level_count = sections.sections.back().level + 1;
+    sections.level_offsets.assign(level_count + 1, 0);
+    for (const Section& s : sections.sections) ++sections.level_offsets[s.level + 1];
+    for (std::uint32_t l = 0; l < level_count; ++l)
+      sections.level_offsets[l + 1] += sections.level_offsets[l];
+    levels.values.resize(level_count);
+    std::int32_t last_of_chain = -1;
+    for (std::size_t s = 0; s < sections.sections.size(); ++s) {
+      SkeletonNode node;
+      node.position = sections.sections[s].centre;
+      node.radius = sections.sections[s].radius;
+      const bool first_of_level = s == sections.level_offsets[sections.sections[s].level];
+      node.parent = first_of_level ? last_of_chain : -1;
+      if (first_of_level) last_of_chain = static_cast<std::int32_t>(s);
+      skeleton.nodes.push_back(node);
+    }
+  }
+};
+
+TEST(FitArcsAlongChains, ShortArcsOfOneTubeMoveOntoItsAxis) {
+  const TubeScene scene = TubeScene::chain(12, [](std::uint32_t) { return 1.0; });
+  // Each section alone is refused: an arc of 100 degrees has a radius over 1.6 times its spread.
+  const std::span<const Vec3> first(scene.cloud.points.data(), kArcPoints);
+  const Section& section = scene.sections.sections[0];
+  EXPECT_FALSE(fit_section_circle(first, section.centroid, section.radius).fitted);
+
+  const std::vector<ArcCentre> arcs =
+      fit_arcs_along_chains(scene.cloud, scene.levels, scene.sections, scene.skeleton);
+  ASSERT_EQ(arcs.size(), 12u);
+  for (std::size_t s = 0; s < arcs.size(); ++s) {
+    ASSERT_TRUE(arcs[s].valid) << "section " << s;
+    EXPECT_NEAR(arcs[s].centre.x, 0.0, 1e-9);
+    EXPECT_NEAR(arcs[s].centre.y, 0.0, 1e-9);
+    EXPECT_NEAR(arcs[s].centre.z, 0.2 * static_cast<double>(s), 1e-9);
+    EXPECT_NEAR(arcs[s].radius, 1.0, 1e-9);
+    EXPECT_EQ(arcs[s].from, scene.skeleton.nodes[s].position);
+  }
+}
+
+TEST(FitArcsAlongChains, FitsThatDisagreeAlongTheChainAreNotTrusted) {
+  // Radii alternating 1 and 1.6 from level to level: no arc agrees with its neighbours, as
+  // the scattered fits of a sparse scan.
+  const TubeScene scene =
+      TubeScene::chain(12, [](std::uint32_t l) { return l % 2 == 0 ? 1.0 : 1.6; });
+  for (const ArcCentre& arc :
+       fit_arcs_along_chains(scene.cloud, scene.levels, scene.sections, scene.skeleton)) {
+    EXPECT_FALSE(arc.valid);
+  }
+}
+
+TEST(FitArcsAlongChains, AnotherSectionOfTheLevelNearbyBlocksTheArc) {
+  // Level 6 also has the rest of its ring, split off as by a hole: its arc is not trusted;
+  // the levels around it are.
+  const TubeScene scene = TubeScene::chain(
+      12, [](std::uint32_t) { return 1.0; }, 6);
+  const std::vector<ArcCentre> arcs =
+      fit_arcs_along_chains(scene.cloud, scene.levels, scene.sections, scene.skeleton);
+  for (std::size_t s = 0; s < arcs.size(); ++s) {
+    const std::uint32_t level = scene.sections.sections[s].level;
+    EXPECT_EQ(arcs[s].valid, level != 6) << "section " << s << " level " << level;
+  }
+}
+
+TEST(FitArcsAlongChains, TooShortAChainIsNotTrusted) {
+  const TubeScene scene = TubeScene::chain(2, [](std::uint32_t) { return 1.0; });
+  for (const ArcCentre& arc :
+       fit_arcs_along_chains(scene.cloud, scene.levels, scene.sections, scene.skeleton)) {
+    EXPECT_FALSE(arc.valid);
+  }
+}
+
+TEST(MoveNodesToArcCentres, OnlyNodesStillWhereTheyWereLinkedMove) {
+  Skeleton skeleton;
+  skeleton.nodes.resize(3);
+  skeleton.nodes[0].position = {1, 0, 0};
+  skeleton.nodes[1].position = {1, 0, 1};
+  skeleton.nodes[2].position = {5, 5, 5};  // moved by the refine stage
+  std::vector<ArcCentre> arcs(5);
+  arcs[0] = {true, {1, 0, 0}, {0, 0, 0}, 2.0};  // alone on node 0, unchanged: moves
+  arcs[1] = {true, {1, 0, 1}, {0, 0, 1}, 2.0};  // node 1 also holds linked node 2 (merged)
+  arcs[2] = {false, {}, {}, 0.0};
+  arcs[3] = {true, {1, 0, 2}, {0, 0, 2}, 2.0};  // node 2 is no longer where it was linked
+  arcs[4] = {true, {1, 0, 3}, {0, 0, 3}, 2.0};  // removed
+  const std::vector<std::int32_t> remap = {0, 1, 1, 2, -1};
+  move_nodes_to_arc_centres(arcs, remap, skeleton);
+  EXPECT_EQ(skeleton.nodes[0].position, (Vec3{0, 0, 0}));
+  EXPECT_EQ(skeleton.nodes[0].radius, 2.0);
+  EXPECT_EQ(skeleton.nodes[1].position, (Vec3{1, 0, 1}));
+  EXPECT_EQ(skeleton.nodes[2].position, (Vec3{5, 5, 5}));
+}
+
+}  // namespace
+}  // namespace geoskel::detail
