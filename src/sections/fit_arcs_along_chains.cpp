@@ -24,6 +24,11 @@ constexpr double kAgreement = 0.25;
 constexpr int kReach = 2;
 // No other section of the arc's level may be this many of its radii from its centre.
 constexpr double kNearbySection = 4.0;
+// An arc is fitted to every k-th of its crossings, about this many at most: a circle is well
+// determined by far fewer, and the sections of a dense cloud are large (a thousand crossings
+// on average on the 1M-point benchmark tree, where this stage took 18 ms with all of them and
+// 10 ms with this cap).
+constexpr std::uint32_t kMaxFitPoints = 256;
 
 struct Fit {
   bool valid = false;
@@ -46,17 +51,18 @@ struct UntrustedCrossings {
 
 UntrustedCrossings untrusted_crossings(const Sections& sections) {
   const std::size_t count = sections.sections.size();
+  std::vector<char> untrusted(count);
+  for (std::size_t s = 0; s < count; ++s)
+    untrusted[s] = has_trusted_circle(sections.sections[s]) ? 0 : 1;
   UntrustedCrossings out;
   out.offsets.assign(count + 1, 0);
-  for (std::uint32_t s : sections.crossing_section) {
-    if (!has_trusted_circle(sections.sections[s])) ++out.offsets[s + 1];
-  }
+  for (std::uint32_t s : sections.crossing_section) out.offsets[s + 1] += untrusted[s];
   for (std::size_t s = 0; s < count; ++s) out.offsets[s + 1] += out.offsets[s];
   out.crossings.resize(out.offsets[count]);
   std::vector<std::uint32_t> next(out.offsets.begin(), out.offsets.end() - 1);
   for (std::uint32_t c = 0; c < sections.crossing_section.size(); ++c) {
     const std::uint32_t s = sections.crossing_section[c];
-    if (!has_trusted_circle(sections.sections[s])) out.crossings[next[s]++] = c;
+    if (untrusted[s] != 0) out.crossings[next[s]++] = c;
   }
   return out;
 }
@@ -76,10 +82,13 @@ std::vector<Fit> section_fits(const PointCloud& cloud, const LevelSets& levels,
       fit = {true, false, section.centre - section.centroid, section.radius};
       continue;
     }
+    const std::uint32_t first = untrusted.offsets[s];
+    const std::uint32_t size = untrusted.offsets[s + 1] - first;
+    const std::uint32_t stride = std::max<std::uint32_t>(1, size / kMaxFitPoints);
     std::vector<Vec3> points;
-    points.reserve(untrusted.offsets[s + 1] - untrusted.offsets[s]);
-    for (std::uint32_t k = untrusted.offsets[s]; k < untrusted.offsets[s + 1]; ++k)
-      points.push_back(crossing_position(cloud, levels.crossings[untrusted.crossings[k]]));
+    points.reserve(size / stride + 1);
+    for (std::uint32_t k = 0; k < size; k += stride)
+      points.push_back(crossing_position(cloud, levels.crossings[untrusted.crossings[first + k]]));
     const SectionCircle arc = fit_section_arc(points, section.centroid, section.radius);
     if (arc.fitted) fit = {true, true, arc.centre - section.centroid, arc.radius};
   }
