@@ -8,7 +8,7 @@
 namespace geoskel::detail {
 
 /// Where a node of link_sections' skeleton (node i is section i) is a short arc of its tube
-/// (a branch seen from one side, under about 140 degrees of its ring) whose neighbours along
+/// (a branch seen from one side, under about 155 degrees of its ring) whose neighbours along
 /// the tube agree with its circle: the circle's centre and radius.
 struct ArcCentre {
   bool valid = false;

@@ -20,9 +20,11 @@ constexpr double kMaxRadiusOverSpread = 1.6;
 // radius (noise of 10 % of r stays well below this; a figure-eight of two merged rings does not).
 constexpr double kMaxMedianDeviation = 0.12;
 constexpr std::size_t kMinPoints = 8;
-// An arc fit (fit_section_arc) may have a radius up to this many times the spread: about a
-// 90-degree arc. It is trusted only where its neighbours along the tube agree with it.
+// An arc fit (fit_section_arc) may have a radius up to this many times the spread, that of an
+// arc of about 80 degrees (1.6 is about 155). It is trusted only where its neighbours along the
+// tube agree with it.
 constexpr double kMaxArcRadiusOverSpread = 3.0;
+
 SectionCircle fit_circle(std::span<const Vec3> points, Vec3 barycenter, double spread,
                          double max_radius_over_spread) {
   SectionCircle out{barycenter, spread, false};

@@ -17,7 +17,7 @@ struct SectionCircle {
 SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread);
 
 /// The same fit with a looser limit on its radius against the spread of the points: an arc
-/// shorter than about 140 degrees has a radius over 1.6 times that spread. Only trusted where
+/// shorter than about 155 degrees has a radius over 1.6 times that spread. Only trusted where
 /// its neighbours along the tube agree (see fit_arcs_along_chains).
 SectionCircle fit_section_arc(std::span<const Vec3> points, Vec3 barycenter, double spread);
 

@@ -142,7 +142,7 @@ TEST(ExtractSkeleton, OutliersAreLeftOutAndCounted) {
 TEST(ExtractSkeleton, ATubeSeenFromOneSideKeepsItsAxis) {
   // A single scanner position sees half of every ring: the barycenter of a half ring lies
   // 2r/pi = 0.64 r off the axis, the fitted circle's centre on it. Rings seen over less than
-  // about 140 degrees are moved onto their circles by fit_arcs_along_chains (0.26 r without).
+  // about 155 degrees are moved onto their circles by fit_arcs_along_chains (0.26 r without).
   test::SampleOptions options;
   options.point_count = 20000;
   options.view_direction = {1.0, 0.3, 0.2};
