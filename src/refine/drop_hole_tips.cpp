@@ -9,8 +9,8 @@
 #include <queue>
 #include <utility>
 
+#include "detail/grouped_indices.hpp"
 #include "geoskel/refine_skeleton.hpp"
-#include "refine/node_vertices.hpp"
 #include "refine/skeleton_children.hpp"
 #include "refine/skeleton_runs.hpp"
 
@@ -85,7 +85,7 @@ std::vector<std::int32_t> drop_hole_tips(Skeleton& skeleton, const NeighborhoodG
   std::vector<bool> keep(count, true);
   if (vertex_node.size() != graph.vertex_count()) return keep_nodes(skeleton, keep);
   const detail::SkeletonChildren kids(skeleton);
-  const detail::NodeVertices members(vertex_node, count);
+  const detail::GroupedIndices members(vertex_node, count);
   const std::vector<double> height = heights(skeleton);
   std::vector<std::int64_t> stamp(count, -1);
   std::vector<double> tree_distance(count, 0.0);
@@ -107,8 +107,7 @@ std::vector<std::int32_t> drop_hole_tips(Skeleton& skeleton, const NeighborhoodG
     // twigs of a fork (which a sparse scan's graph links near their base) end apart.
     for (std::size_t node : leaf.chain) {
       if (tree_distance[node] > kEndShare * leaf.length) break;
-      for (std::uint32_t k = members.start[node]; k < members.start[node + 1]; ++k) {
-        const std::uint32_t u = members.vertices[k];
+      for (const std::uint32_t u : members.of(node)) {
         for (std::uint32_t e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
           ++edges;
           edge_length += graph.lengths[e];

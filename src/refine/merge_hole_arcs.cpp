@@ -10,9 +10,9 @@
 #include <cmath>
 #include <vector>
 
+#include "detail/grouped_indices.hpp"
 #include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
-#include "refine/node_vertices.hpp"
 #include "refine/skeleton_children.hpp"
 #include "refine/skeleton_runs.hpp"
 #include "sections/fit_section_circle.hpp"
@@ -42,8 +42,8 @@ constexpr double kMaxSpacingToRadius = 0.25;
 /// The points of every node and of every level, by index into the cloud; only points with
 /// both a node and a level.
 struct PointGroups {
-  detail::NodeVertices of_node;
-  detail::NodeVertices of_level;
+  detail::GroupedIndices of_node;
+  detail::GroupedIndices of_level;
 };
 
 PointGroups point_groups(std::span<const std::int32_t> vertex_node,
@@ -59,8 +59,8 @@ PointGroups point_groups(std::span<const std::int32_t> vertex_node,
     level_key[v] = level;
     top_level = std::max(top_level, level);
   }
-  return {detail::NodeVertices(node_key, node_count),
-          detail::NodeVertices(level_key, static_cast<std::size_t>(top_level + 1))};
+  return {detail::GroupedIndices(node_key, node_count),
+          detail::GroupedIndices(level_key, static_cast<std::size_t>(top_level + 1))};
 }
 
 /// The tube's radius at a split: the median over the branch above it, whose rings are whole

@@ -10,8 +10,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "detail/grouped_indices.hpp"
+#include "refine/skeleton_children.hpp"
 #include "sections/fit_section_circle.hpp"
 
 namespace geoskel::detail {
@@ -42,35 +45,23 @@ struct Fit {
 bool has_trusted_circle(const Section& section) { return section.centre != section.centroid; }
 
 /// The crossings of the sections whose circle split_sections did not trust, grouped by
-/// section (CSR over all sections; the trusted ones have none): most sections of a cloud that
+/// section (rows for all sections; the trusted ones are empty): most sections of a cloud that
 /// sees its rings whole are trusted, and so this holds a small share of the crossings.
-struct UntrustedCrossings {
-  std::vector<std::uint32_t> offsets;
-  std::vector<std::uint32_t> crossings;
-};
-
-UntrustedCrossings untrusted_crossings(const Sections& sections) {
+GroupedIndices untrusted_crossings(const Sections& sections) {
   const std::size_t count = sections.sections.size();
   std::vector<char> untrusted(count);
   for (std::size_t s = 0; s < count; ++s)
     untrusted[s] = has_trusted_circle(sections.sections[s]) ? 0 : 1;
-  UntrustedCrossings out;
-  out.offsets.assign(count + 1, 0);
-  for (std::uint32_t s : sections.crossing_section) out.offsets[s + 1] += untrusted[s];
-  for (std::size_t s = 0; s < count; ++s) out.offsets[s + 1] += out.offsets[s];
-  out.crossings.resize(out.offsets[count]);
-  std::vector<std::uint32_t> next(out.offsets.begin(), out.offsets.end() - 1);
-  for (std::uint32_t c = 0; c < sections.crossing_section.size(); ++c) {
+  return GroupedIndices(sections.crossing_section.size(), count, [&](std::size_t c) {
     const std::uint32_t s = sections.crossing_section[c];
-    if (untrusted[s] != 0) out.crossings[next[s]++] = c;
-  }
-  return out;
+    return untrusted[s] != 0 ? std::int64_t{s} : std::int64_t{-1};
+  });
 }
 
 std::vector<Fit> section_fits(const PointCloud& cloud, const LevelSets& levels,
                               const Sections& sections) {
   const std::size_t count = sections.sections.size();
-  const UntrustedCrossings untrusted = untrusted_crossings(sections);
+  const GroupedIndices untrusted = untrusted_crossings(sections);
   std::vector<Fit> fits(count);
   const auto signed_count = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(dynamic, 64)
@@ -82,13 +73,12 @@ std::vector<Fit> section_fits(const PointCloud& cloud, const LevelSets& levels,
       fit = {true, false, section.centre - section.centroid, section.radius};
       continue;
     }
-    const std::uint32_t first = untrusted.offsets[s];
-    const std::uint32_t size = untrusted.offsets[s + 1] - first;
-    const std::uint32_t stride = std::max<std::uint32_t>(1, size / kMaxFitPoints);
+    const std::span<const std::uint32_t> crossings = untrusted.of(s);
+    const std::size_t stride = std::max<std::size_t>(1, crossings.size() / kMaxFitPoints);
     std::vector<Vec3> points;
-    points.reserve(size / stride + 1);
-    for (std::uint32_t k = 0; k < size; k += stride)
-      points.push_back(crossing_position(cloud, levels.crossings[untrusted.crossings[first + k]]));
+    points.reserve(crossings.size() / stride + 1);
+    for (std::size_t k = 0; k < crossings.size(); k += stride)
+      points.push_back(crossing_position(cloud, levels.crossings[crossings[k]]));
     const SectionCircle arc = fit_section_arc(points, section.centroid, section.radius);
     if (arc.fitted) fit = {true, true, arc.centre - section.centroid, arc.radius};
   }
@@ -122,21 +112,14 @@ struct Chains {
   std::vector<std::int64_t> down;
 };
 
-Chains chains_of(const Skeleton& skeleton, std::size_t count) {
-  std::vector<std::uint32_t> child_count(count, 0);
+Chains chains_of(const Skeleton& skeleton) {
+  const SkeletonChildren kids(skeleton);
+  const std::size_t count = skeleton.size();
   Chains chains{std::vector<std::int64_t>(count, -1), std::vector<std::int64_t>(count, -1)};
   for (std::size_t s = 0; s < count; ++s) {
+    if (kids.count(s) == 1) chains.down[s] = kids.of(s)[0];
     const std::int32_t parent = skeleton.nodes[s].parent;
-    if (parent < 0 || static_cast<std::size_t>(parent) >= count) continue;
-    ++child_count[static_cast<std::size_t>(parent)];
-    chains.down[static_cast<std::size_t>(parent)] = static_cast<std::int64_t>(s);
-  }
-  for (std::size_t s = 0; s < count; ++s) {
-    if (child_count[s] != 1) chains.down[s] = -1;
-    const std::int32_t parent = skeleton.nodes[s].parent;
-    if (parent >= 0 && static_cast<std::size_t>(parent) < count &&
-        child_count[static_cast<std::size_t>(parent)] == 1)
-      chains.up[s] = parent;
+    if (parent >= 0 && kids.count(static_cast<std::size_t>(parent)) == 1) chains.up[s] = parent;
   }
   return chains;
 }
@@ -161,9 +144,9 @@ std::vector<ArcCentre> fit_arcs_along_chains(const PointCloud& cloud, const Leve
                                              const Sections& sections, const Skeleton& skeleton) {
   const std::size_t count = sections.sections.size();
   std::vector<ArcCentre> arcs(count);
-  if (skeleton.size() < count || count == 0) return arcs;
+  if (skeleton.size() != count || count == 0) return arcs;  // not link_sections' output
   const std::vector<Fit> fits = section_fits(cloud, levels, sections);
-  const Chains chains = chains_of(skeleton, count);
+  const Chains chains = chains_of(skeleton);
   for (std::size_t s = 0; s < count; ++s) {
     const Fit& fit = fits[s];
     if (!fit.candidate || has_section_nearby(sections, s, fit) || !chain_agrees(s, fits, chains))
