@@ -12,6 +12,7 @@
 #include <new>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace geoskel {
 
@@ -38,5 +39,9 @@ class DefaultInitAllocator : public Base {
     Traits::construct(static_cast<Base&>(*this), where, std::forward<Args>(args)...);
   }
 };
+
+/// A vector whose resize leaves trivial elements unwritten, for the caller to fill.
+template <class T>
+using DefaultInitVector = std::vector<T, DefaultInitAllocator<T>>;
 
 }  // namespace geoskel

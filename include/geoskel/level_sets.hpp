@@ -31,7 +31,7 @@ struct LevelSets {
   /// By level, then by (lower, upper). Written by all threads at once into storage that was
   /// not zeroed first: at 1M points the zero fill took 0.2 s of one thread (first touches of
   /// fresh pages), a tenth of the run.
-  std::vector<Crossing, DefaultInitAllocator<Crossing>> crossings;
+  DefaultInitVector<Crossing> crossings;
 
   std::size_t level_count() const { return values.size(); }
   /// Index of the crossing of edge (lower, upper) with level `level`, or kNoVertex.

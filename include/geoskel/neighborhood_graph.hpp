@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "geoskel/default_init_allocator.hpp"
 #include "geoskel/point_cloud.hpp"
 
 namespace geoskel {
@@ -14,8 +15,10 @@ namespace geoskel {
 struct NeighborhoodGraph {
   int neighbor_count = 0;              ///< n as used
   std::vector<std::uint32_t> offsets;  ///< size vertex_count() + 1
-  std::vector<std::uint32_t> targets;  ///< size 2 * edge count
-  std::vector<float> lengths;          ///< parallel to targets, cloud units
+  /// Size 2 * edge count. Not zero-filled on resize: the builder's threads write every entry,
+  /// so its pages are first touched in parallel.
+  DefaultInitVector<std::uint32_t> targets;
+  DefaultInitVector<float> lengths;  ///< parallel to targets, cloud units
   /// Per vertex, the length of its longest bridge between contours (see bridge_contours in
   /// build_neighborhood_graph), 0 where it has none: the spacing of the contours there, which
   /// its mean edge length (mostly along its own contour) underestimates. Empty when no vertex

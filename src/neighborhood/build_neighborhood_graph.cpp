@@ -7,6 +7,7 @@
 #include <string>
 
 #include "detail/union_find.hpp"
+#include "geoskel/default_init_allocator.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/neighborhood_graph.hpp"
 #include "neighborhood/bridge_edges.hpp"
@@ -48,10 +49,14 @@ int smallest_order_reaching(const std::vector<std::size_t>& counts, int first, s
 }
 
 /// The n-th neighbour distance of every point, its local sampling distance.
-std::vector<float> nth_neighbor_distance(const PointCloud& cloud,
-                                         const detail::NearestNeighborLists& lists, std::size_t n) {
-  std::vector<float> out(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
+DefaultInitVector<float> nth_neighbor_distance(const PointCloud& cloud,
+                                               const detail::NearestNeighborLists& lists,
+                                               std::size_t n) {
+  DefaultInitVector<float> out(cloud.size());
+  const auto signed_count = static_cast<std::int64_t>(cloud.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto i = static_cast<std::size_t>(s);
     out[i] = static_cast<float>(
         distance(cloud.points[i], cloud.points[lists.indices[i * lists.row_length + n - 1]]));
   }
@@ -61,11 +66,12 @@ std::vector<float> nth_neighbor_distance(const PointCloud& cloud,
 /// Per point and rank r < n, whether the edge to its r-th neighbour j is longer than
 /// max_edge_ratio times j's n-th neighbour distance (j is among i's n nearest, so the edge is
 /// within i's own scale: only j's can cut it). Empty when max_edge_ratio is 0: nothing is cut.
-std::vector<char> edges_to_cut(const PointCloud& cloud, const detail::NearestNeighborLists& lists,
-                               std::size_t n, double max_edge_ratio) {
+DefaultInitVector<char> edges_to_cut(const PointCloud& cloud,
+                                     const detail::NearestNeighborLists& lists, std::size_t n,
+                                     double max_edge_ratio) {
   if (max_edge_ratio <= 0.0) return {};
-  const std::vector<float> scale = nth_neighbor_distance(cloud, lists, n);
-  std::vector<char> cut(cloud.size() * n, 0);
+  const DefaultInitVector<float> scale = nth_neighbor_distance(cloud, lists, n);
+  DefaultInitVector<char> cut(cloud.size() * n);  // every entry is written below
   const auto signed_count = static_cast<std::int64_t>(cloud.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
@@ -96,7 +102,7 @@ void add_contour_gaps(NeighborhoodGraph& graph, const PointCloud& cloud,
 /// mutual pair (most pairs) is then stored once per row, with no duplicate to sort away.
 struct DirectedEdges {
   std::size_t order = 0;
-  std::vector<char> kind;  // per (i, rank): 0 cut, 1 kept, 2 kept and added to row j too
+  DefaultInitVector<char> kind;  // per (i, rank): 0 cut, 1 kept, 2 kept and added to row j too
 
   static constexpr char kCut = 0;
   static constexpr char kKept = 1;
@@ -106,7 +112,7 @@ struct DirectedEdges {
 DirectedEdges directed_edges(const PointCloud& cloud, const detail::NearestNeighborLists& lists,
                              std::size_t order, double max_edge_ratio) {
   const std::size_t count = cloud.size();
-  const std::vector<char> cut = edges_to_cut(cloud, lists, order, max_edge_ratio);
+  const DefaultInitVector<char> cut = edges_to_cut(cloud, lists, order, max_edge_ratio);
   auto kept = [&](std::size_t i, std::size_t r) { return cut.empty() || cut[i * order + r] == 0; };
   auto has_edge = [&](std::size_t i, std::uint32_t j) {
     const std::uint32_t* row = lists.indices.data() + i * lists.row_length;
@@ -117,13 +123,16 @@ DirectedEdges directed_edges(const PointCloud& cloud, const detail::NearestNeigh
   };
   DirectedEdges edges;
   edges.order = order;
-  edges.kind.assign(count * order, DirectedEdges::kCut);
+  edges.kind.resize(count * order);  // every entry is written below
   const auto signed_count = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
     const auto i = static_cast<std::size_t>(s);
     for (std::size_t r = 0; r < order; ++r) {
-      if (!kept(i, r)) continue;
+      if (!kept(i, r)) {
+        edges.kind[i * order + r] = DirectedEdges::kCut;
+        continue;
+      }
       const std::uint32_t j = lists.indices[i * lists.row_length + r];
       const bool mutual = has_edge(j, static_cast<std::uint32_t>(i));
       edges.kind[i * order + r] = mutual ? DirectedEdges::kKept : DirectedEdges::kKeptAndReversed;
@@ -135,9 +144,9 @@ DirectedEdges directed_edges(const PointCloud& cloud, const detail::NearestNeigh
 /// Sorts each row of a CSR by target and drops repeats (bridges may repeat a kNN edge),
 /// compacting the rows in place when any were dropped.
 void sort_and_deduplicate_rows(std::vector<std::uint32_t>& offsets,
-                               std::vector<std::uint32_t>& targets) {
+                               DefaultInitVector<std::uint32_t>& targets) {
   const std::size_t count = offsets.size() - 1;
-  std::vector<std::uint32_t> unique_degree(count);
+  DefaultInitVector<std::uint32_t> unique_degree(count);  // every entry is written below
   const auto signed_count = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
@@ -208,7 +217,7 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
     }
     graph.offsets[i + 1] = static_cast<std::uint32_t>(total);
   }
-  graph.targets.resize(graph.offsets[count]);
+  graph.targets.resize(graph.offsets[count]);  // not zero-filled: the loops below write it all
   // added becomes the fill position of each row's added part.
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
@@ -234,7 +243,7 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
     graph.targets[added[j]++] = i;
   }
   sort_and_deduplicate_rows(graph.offsets, graph.targets);
-  graph.lengths.resize(graph.targets.size());
+  graph.lengths.resize(graph.targets.size());  // not zero-filled: the loop below writes it all
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
     const auto i = static_cast<std::size_t>(s);

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "geoskel/default_init_allocator.hpp"
 #include "geoskel/vec3.hpp"
 
 namespace geoskel::detail {
@@ -34,8 +35,9 @@ struct MortonOctree {
   std::vector<std::uint32_t> order;  ///< input index of each sorted slot
   /// Coordinates of each sorted slot, centred on the bounding box: floats halve the memory
   /// traffic, and centring keeps their precision relative to the cloud's extent even for
-  /// georeferenced coordinates.
-  std::vector<float> x, y, z;
+  /// georeferenced coordinates. Not zero-filled on resize: the threads that write them touch
+  /// their pages first.
+  DefaultInitVector<float> x, y, z;
   std::vector<Node> nodes;  ///< nodes[0] is the root; a child's index exceeds its parent's
   std::vector<std::uint32_t> leaves;  ///< indices of the leaf nodes, in Morton order
 

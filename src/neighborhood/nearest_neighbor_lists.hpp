@@ -21,7 +21,7 @@ struct NearestNeighborLists {
   /// size points * k, row i = neighbours of point i; not zeroed before the search writes every
   /// row, from all threads (without the serial zero fill the kNN graph at 2 threads took 0.94
   /// instead of 0.99 s at 1M points and 10.8 instead of 11.6 s at 10M, same-session medians).
-  std::vector<std::uint32_t, DefaultInitAllocator<std::uint32_t>> indices;
+  DefaultInitVector<std::uint32_t> indices;
   /// The index the lists were found with, for later queries on the same cloud (empty for
   /// lists of a subset).
   std::shared_ptr<const MortonOctree> index;

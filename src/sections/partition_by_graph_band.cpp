@@ -22,7 +22,7 @@ namespace {
 /// at once, so they are not zero-filled first (each vertex is in about 2 x cut_factor bands).
 struct BandMembers {
   std::vector<std::uint64_t> offsets;
-  std::vector<std::uint32_t, DefaultInitAllocator<std::uint32_t>> vertices;
+  DefaultInitVector<std::uint32_t> vertices;
 };
 
 BandMembers band_members(const GeodesicField& field, const LevelSets& levels,
