@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "neighborhood/bridge_edges.hpp"
@@ -14,6 +15,14 @@ namespace {
 // sin^2 of the angles that separate "along the line" from "across it".
 constexpr double kAlongSin2 = 0.117;  // sin^2(20 degrees)
 constexpr double kAcrossSin2 = 0.5;   // sin^2(45 degrees)
+// The second side's bridge is left out when it is longer than this many times the first's.
+constexpr double kFarSideRatio = 2.0;
+// A bridge is dropped when its far end has a contour on the near side closer than this share
+// of the bridge's length.
+constexpr double kReachBackShare = 0.5;
+// ... unless that closer point is on the bridge's own contour, within this many bridge
+// lengths of its start along it.
+constexpr double kOwnContourDetour = 2.0;
 
 /// The squared sine of the angle between offset d and the unit direction u.
 double sin2_to_direction(const Vec3& d, const Vec3& u) {
@@ -23,12 +32,16 @@ double sin2_to_direction(const Vec3& d, const Vec3& u) {
   return std::max(0.0, 1.0 - along * along / length2);
 }
 
-/// The nearest candidate across the line through `point` along `u`, on each side. Returns how
-/// many it found (0, 1 or 2).
-int add_bridges_of(std::uint32_t self, const PointCloud& cloud, const Vec3& u,
-                   const std::uint32_t* candidates, std::size_t count, std::vector<Edge>& out) {
+/// The nearest candidate across the line through `point` along `u`, on each side, as directed
+/// edges (self, candidate). Returns whether both sides were settled: a second side was seen,
+/// bridged or refused as too far. The nearest on the far side more than kFarSideRatio times as
+/// far as the near side's is refused: a scan's contours come about evenly spaced, so it lies
+/// past the end of this tube (another branch, or a slice beyond a gap).
+bool add_bridges_of(std::uint32_t self, const PointCloud& cloud, const Vec3& u,
+                    const std::uint32_t* candidates, std::size_t count, std::vector<Edge>& out) {
   const Vec3& point = cloud.points[self];
   Vec3 first_side{};
+  double first_length2 = 0.0;
   bool have_first = false;
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint32_t j = candidates[c];
@@ -37,12 +50,116 @@ int add_bridges_of(std::uint32_t self, const PointCloud& cloud, const Vec3& u,
     if (sin2_to_direction(d, u) < kAcrossSin2) continue;
     const Vec3 across = d - u * dot(d, u);
     if (have_first && dot(across, first_side) >= 0.0) continue;
-    out.emplace_back(std::min(self, j), std::max(self, j));
-    if (have_first) return 2;
+    if (have_first && dot(d, d) > kFarSideRatio * kFarSideRatio * first_length2) return true;
+    out.emplace_back(self, j);
+    if (have_first) return true;
     first_side = across;
+    first_length2 = dot(d, d);
     have_first = true;
   }
-  return have_first ? 1 : 0;
+  return false;
+}
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+/// The point that `to`, looking back across a line along `u` towards `from`, sees on that side
+/// nearer than kReachBackShare times the bridge's length, among its `count` nearest
+/// `candidates`; kNone if there is none. A bridge joins two neighbouring contours only if each
+/// is about the other's nearest on that side. A contour that ends (the last slice through a
+/// branch) has nothing of its own tube beyond it, and its search on that side lands on another
+/// branch or skips slices; the point it lands on has its own next contour nearer.
+std::uint32_t nearer_point_back(std::uint32_t from, std::uint32_t to, const PointCloud& cloud,
+                                const Vec3& u, const std::uint32_t* candidates, std::size_t count) {
+  const Vec3& origin = cloud.points[to];
+  const Vec3 back = cloud.points[from] - origin;
+  const Vec3 back_across = back - u * dot(back, u);
+  const double limit2 = kReachBackShare * kReachBackShare * dot(back, back);
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::uint32_t k = candidates[c];
+    if (k == to) continue;
+    const Vec3 d = cloud.points[k] - origin;
+    if (dot(d, d) >= limit2) return kNone;  // candidates come nearest first
+    if (sin2_to_direction(d, u) < kAcrossSin2) continue;
+    if (dot(d - u * dot(d, u), back_across) > 0.0) return k;
+  }
+  return kNone;
+}
+
+/// Whether `target` is within graph distance `bound` of `start` over the n-nearest-neighbour
+/// edges alone (no bridges): on the contour of `start`. Where a contour is long and oblique to
+/// the next (a tube cut nearly along its axis), its far end bridges to the next contour at a
+/// point that sees a nearer part of the same contour; that bridge is sound.
+bool along_own_contour(std::uint32_t start, std::uint32_t target, double bound,
+                       const PointCloud& cloud, const NearestNeighborLists& lists, std::size_t n,
+                       std::vector<std::pair<float, std::uint32_t>>& reached) {
+  // A small search: the settled set is a short run of one contour, so a flat list serves.
+  reached.assign(1, {0.0F, start});
+  for (std::size_t next = 0; next < reached.size(); ++next) {
+    const std::size_t nearest = static_cast<std::size_t>(
+        std::min_element(reached.begin() + static_cast<std::ptrdiff_t>(next), reached.end()) -
+        reached.begin());
+    std::swap(reached[next], reached[nearest]);
+    const auto [distance_so_far, v] = reached[next];
+    if (v == target) return true;
+    for (std::size_t r = 0; r < n; ++r) {
+      const std::uint32_t w = lists.indices[v * lists.row_length + r];
+      const float through =
+          distance_so_far + static_cast<float>(distance(cloud.points[v], cloud.points[w]));
+      if (through > bound) continue;
+      auto seen = std::find_if(reached.begin(), reached.end(),
+                               [w](const auto& entry) { return entry.second == w; });
+      if (seen == reached.end()) {
+        reached.emplace_back(through, w);
+      } else if (seen - reached.begin() > static_cast<std::ptrdiff_t>(next) &&
+                 through < seen->first) {
+        seen->first = through;
+      }
+    }
+  }
+  return false;
+}
+
+/// The candidates (self, target) whose target reaches back (see reaches_back), each once as a
+/// sorted pair (i < j), sorted: the graph does not depend on the thread count.
+template <class Direction>
+std::vector<Edge> reciprocal_bridges(const PointCloud& cloud, const NearestNeighborLists& lists,
+                                     std::size_t n, const MortonOctree& index,
+                                     const std::vector<Edge>& candidates,
+                                     const Direction& direction) {
+  std::vector<std::uint32_t> targets(candidates.size());
+  for (std::size_t c = 0; c < candidates.size(); ++c) targets[c] = candidates[c].second;
+  std::sort(targets.begin(), targets.end());
+  targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+  const std::size_t pool = std::min(kBridgePool, cloud.size() - 1);
+  const NearestNeighborLists pools = find_nearest_neighbors_of(index, targets, pool);
+  std::vector<char> keep(candidates.size());
+  const auto signed_count = static_cast<std::int64_t>(candidates.size());
+#pragma omp parallel
+  {
+    std::vector<std::pair<float, std::uint32_t>> reached;
+#pragma omp for schedule(static)
+    for (std::int64_t s = 0; s < signed_count; ++s) {
+      const auto c = static_cast<std::size_t>(s);
+      const auto [from, to] = candidates[c];
+      const auto row = static_cast<std::size_t>(
+          std::lower_bound(targets.begin(), targets.end(), to) - targets.begin());
+      const std::uint32_t blocker = nearer_point_back(
+          from, to, cloud, direction(from), pools.indices.data() + row * pools.row_length, pool);
+      const double bound = kOwnContourDetour * distance(cloud.points[from], cloud.points[to]);
+      keep[c] =
+          blocker == kNone || along_own_contour(from, blocker, bound, cloud, lists, n, reached) ? 1
+                                                                                                : 0;
+    }
+  }
+  std::vector<Edge> edges;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    if (keep[c] != 0)
+      edges.emplace_back(std::min(candidates[c].first, candidates[c].second),
+                         std::max(candidates[c].first, candidates[c].second));
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
 }
 
 }  // namespace
@@ -90,7 +207,7 @@ std::vector<Edge> find_bridge_edges(const PointCloud& cloud, const NearestNeighb
     for (std::size_t a = 0; a < along.size(); ++a) {
       const std::uint32_t i = along[a];
       const std::uint32_t* row = pool_lists.indices.data() + a * pool_lists.row_length;
-      if (add_bridges_of(i, cloud, direction(i), row, pool - 1, per_point[a]) < 2 &&
+      if (!add_bridges_of(i, cloud, direction(i), row, pool - 1, per_point[a]) &&
           wide_pool > pool) {
         per_point[a].clear();
         again.push_back(static_cast<std::uint32_t>(a));
@@ -103,15 +220,14 @@ std::vector<Edge> find_bridge_edges(const PointCloud& cloud, const NearestNeighb
       find_nearest_neighbors_of(index, again_points, wide_pool - 1);
   for (std::size_t r = 0; r < again.size(); ++r) {
     const std::uint32_t i = again_points[r];
-    add_bridges_of(i, cloud, direction(i), wide_lists.indices.data() + r * wide_lists.row_length,
-                   wide_pool - 1, per_point[again[r]]);
+    (void)add_bridges_of(i, cloud, direction(i),
+                         wide_lists.indices.data() + r * wide_lists.row_length, wide_pool - 1,
+                         per_point[again[r]]);
   }
-  std::vector<Edge> edges;
+  std::vector<Edge> candidates;
   for (const std::vector<Edge>& bridges : per_point)
-    edges.insert(edges.end(), bridges.begin(), bridges.end());
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  return edges;
+    candidates.insert(candidates.end(), bridges.begin(), bridges.end());
+  return reciprocal_bridges(cloud, lists, n, index, candidates, direction);
 }
 
 }  // namespace geoskel::detail

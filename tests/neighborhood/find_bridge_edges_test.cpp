@@ -57,6 +57,32 @@ TEST(FindBridgeEdges, LinkTheContoursOfAPlanarScan) {
   EXPECT_GT(gapped, cloud.size() * 9 / 10);
 }
 
+/// Bridges with one end on each of two side-by-side tubes, told apart by x.
+std::size_t bridges_between(const PointCloud& cloud, double split_x) {
+  const std::vector<detail::Edge> bridges =
+      detail::find_bridge_edges(cloud, detail::find_nearest_neighbors(cloud, 12), 10);
+  std::size_t across = 0;
+  for (const auto& [i, j] : bridges)
+    across += (cloud.points[i].x < split_x) != (cloud.points[j].x < split_x) ? 1 : 0;
+  return across;
+}
+
+TEST(FindBridgeEdges, NoneFromTheLastContourOfATubeToTheTubeBesideIt) {
+  // Two planar-scanned open tubes of radius 1 with a gap of 0.6 between them, one half as long:
+  // beyond its last contour the short one has nothing of its own, and the nearest points
+  // there are on the long one, a slice up and across the gap.
+  test::SampleOptions options;
+  options.point_count = 8000;
+  options.cap_tips = false;
+  options.slice_spacing = test::planar_scan_spacing(test::cylinder(4.0, 1.0), options, 10.0);
+  PointCloud cloud = test::sample_tube_surface(test::cylinder(4.0, 1.0), options);
+  options.point_count = 16000;
+  options.seed = 2;
+  for (Vec3 p : test::sample_tube_surface(test::cylinder(8.0, 1.0), options).points)
+    cloud.points.push_back({p.x + 2.6, p.y, p.z});
+  EXPECT_EQ(bridges_between(cloud, 1.3), 0u);
+}
+
 TEST(FindBridgeEdges, NoneOnAnEvenSurfaceSample) {
   test::SampleOptions options;
   options.point_count = 10000;
