@@ -47,8 +47,9 @@ struct NeighborhoodGraph {
 /// nearest point across that line on each side, among its 48 nearest: on a planar scan (CT
 /// contours) or along LiDAR scan lines the nearest points are all on the point's own contour,
 /// and without these edges the graph links contours at a few places only, so that the
-/// geodesic distance runs around each contour instead of along the shape. Bridges are never
-/// cut by max_edge_ratio (they are long by construction).
+/// geodesic distance runs around each contour instead of along the shape. A bridge must reach
+/// the neighbouring contour: none from the last contour of a tube to a branch beside it.
+/// Bridges are never cut by max_edge_ratio (they are long by construction).
 NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
                                            int min_neighbor_count, int max_neighbor_count,
                                            double max_edge_ratio = 0.0,
