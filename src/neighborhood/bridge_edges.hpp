@@ -23,7 +23,8 @@ bool neighbors_lie_along_a_line(const Vec3& point, const PointCloud& cloud,
 /// For every point whose n nearest neighbours lie along a line, an edge to the nearest point
 /// across that line on each side (offset more than 45 degrees from the line, on opposite sides
 /// of it), among its kBridgePool nearest, or its kWideBridgePool nearest when the first search
-/// does not find both sides: the neighbours on the next contours. Where a tube ends, the
+/// does not find both sides, or within twice the first side's length when that does not
+/// either: the neighbours on the next contours. Where a tube ends, the
 /// search beyond its last contour lands on another branch; such a bridge would carry the
 /// geodesic across the gap, so it is left out when it is over twice as long as the near
 /// side's, or when its far end sees a contour nearer than half its length on the near side

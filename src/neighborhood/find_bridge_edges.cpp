@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "detail/point_kd_tree.hpp"
 #include "neighborhood/bridge_edges.hpp"
 #include "neighborhood/morton_octree.hpp"
 #include "neighborhood/nearest_neighbor_lists.hpp"
@@ -162,6 +163,43 @@ std::vector<Edge> reciprocal_bridges(const PointCloud& cloud, const NearestNeigh
   return edges;
 }
 
+/// For the points that found a first side but no second one in the wide pool, the second side
+/// searched again by distance, as far as it may lie (kFarSideRatio times the first side). A
+/// pool of a fixed count reaches a shorter distance the denser the contours: where a tube is
+/// cut lengthwise by the slices, the two walls of a slice near its edge face each other across
+/// the tube, and at a few hundred points per contour the pool holds little but the point's own
+/// wall and the next slice's.
+template <class Direction>
+void search_far_sides(const PointCloud& cloud, const std::vector<std::uint32_t>& along,
+                      const std::vector<std::size_t>& unsettled, const Direction& direction,
+                      std::vector<std::vector<Edge>>& per_point) {
+  if (unsettled.empty()) return;
+  const PointKdTree tree(cloud.points);
+  const auto signed_count = static_cast<std::int64_t>(unsettled.size());
+#pragma omp parallel
+  {
+    std::vector<std::pair<std::uint32_t, float>> found;
+    std::vector<std::uint32_t> nearest_first;
+#pragma omp for schedule(dynamic, 16)
+    for (std::int64_t s = 0; s < signed_count; ++s) {
+      const std::size_t a = unsettled[static_cast<std::size_t>(s)];
+      const std::uint32_t i = along[a];
+      const double first = distance(cloud.points[i], cloud.points[per_point[a].front().second]);
+      found.clear();
+      tree.within(cloud.points[i], kFarSideRatio * first, found);
+      // Nearest first, ties by index: the order add_bridges_of expects, whatever the tree's.
+      std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) {
+        return x.second < y.second || (x.second == y.second && x.first < y.first);
+      });
+      nearest_first.clear();
+      for (const auto& entry : found) nearest_first.push_back(entry.first);
+      per_point[a].clear();
+      (void)add_bridges_of(i, cloud, direction(i), nearest_first.data(), nearest_first.size(),
+                           per_point[a]);
+    }
+  }
+}
+
 }  // namespace
 
 bool neighbors_lie_along_a_line(const Vec3& point, const PointCloud& cloud,
@@ -218,12 +256,17 @@ std::vector<Edge> find_bridge_edges(const PointCloud& cloud, const NearestNeighb
   for (std::size_t r = 0; r < again.size(); ++r) again_points[r] = along[again[r]];
   const NearestNeighborLists wide_lists =
       find_nearest_neighbors_of(index, again_points, wide_pool - 1);
+  std::vector<std::size_t> unsettled;  // positions in `along`
   for (std::size_t r = 0; r < again.size(); ++r) {
     const std::uint32_t i = again_points[r];
-    (void)add_bridges_of(i, cloud, direction(i),
-                         wide_lists.indices.data() + r * wide_lists.row_length, wide_pool - 1,
-                         per_point[again[r]]);
+    if (!add_bridges_of(i, cloud, direction(i),
+                        wide_lists.indices.data() + r * wide_lists.row_length, wide_pool - 1,
+                        per_point[again[r]]) &&
+        !per_point[again[r]].empty()) {
+      unsettled.push_back(again[r]);
+    }
   }
+  search_far_sides(cloud, along, unsettled, direction, per_point);
   std::vector<Edge> candidates;
   for (const std::vector<Edge>& bridges : per_point)
     candidates.insert(candidates.end(), bridges.begin(), bridges.end());
