@@ -120,8 +120,9 @@ bool along_own_contour(std::uint32_t start, std::uint32_t target, double bound,
   return false;
 }
 
-/// The candidates (self, target) whose target reaches back (see reaches_back), each once as a
-/// sorted pair (i < j), sorted: the graph does not depend on the thread count.
+/// The candidates (self, target) that join neighbouring contours (see nearer_point_back and
+/// along_own_contour), each once as a sorted pair (i < j), sorted: the graph does not depend
+/// on the thread count.
 template <class Direction>
 std::vector<Edge> reciprocal_bridges(const PointCloud& cloud, const NearestNeighborLists& lists,
                                      std::size_t n, const MortonOctree& index,
