@@ -1,6 +1,7 @@
-// geoskel_make_cloud N OUTPUT.ply [--seed S] [--double]
+// geoskel_make_cloud N OUTPUT.ply [--seed S] [--double] [--planar] [--truth TRUTH.swc]
 // Writes the benchmark tree (tree_cloud.hpp) sampled with N points as a binary little-endian
-// PLY, float32 coordinates unless --double.
+// PLY, float32 coordinates unless --double; with --planar as a planar scan (slices normal to
+// y); with --truth also its true centerline, for `geoskel eval`.
 
 #include <chrono>
 #include <cstdint>
@@ -18,6 +19,8 @@ struct Options {
   std::string output;
   std::uint64_t seed = 1;
   geoskel::bench::PlyScalar scalar = geoskel::bench::PlyScalar::kFloat32;
+  bool planar = false;
+  std::string truth;
 };
 
 Options parse(int argc, char** argv) {
@@ -27,6 +30,10 @@ Options parse(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--double") {
       options.scalar = geoskel::bench::PlyScalar::kFloat64;
+    } else if (arg == "--planar") {
+      options.planar = true;
+    } else if (arg == "--truth" && i + 1 < argc) {
+      options.truth = argv[++i];
     } else if (arg == "--seed" && i + 1 < argc) {
       options.seed = std::stoull(argv[++i]);
     } else if (positional == 0) {
@@ -40,7 +47,8 @@ Options parse(int argc, char** argv) {
     }
   }
   if (positional != 2 || options.points == 0) {
-    throw std::invalid_argument("usage: geoskel_make_cloud N OUTPUT.ply [--seed S] [--double]");
+    throw std::invalid_argument(
+        "usage: geoskel_make_cloud N OUTPUT.ply [--seed S] [--double] [--planar] [--truth T.swc]");
   }
   return options;
 }
@@ -51,7 +59,10 @@ int main(int argc, char** argv) {
   try {
     const Options options = parse(argc, argv);
     const auto start = std::chrono::steady_clock::now();
-    const geoskel::PointCloud cloud = geoskel::bench::make_tree_cloud(options.points, options.seed);
+    const geoskel::PointCloud cloud =
+        options.planar ? geoskel::bench::make_planar_tree_cloud(options.points, options.seed)
+                       : geoskel::bench::make_tree_cloud(options.points, options.seed);
+    if (!options.truth.empty()) geoskel::bench::write_tree_truth(options.truth);
     const std::uint64_t bytes =
         geoskel::bench::write_binary_ply(cloud, options.output, options.scalar);
     const double seconds =

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "geoskel/write.hpp"
+#include "support/centerline_metrics.hpp"
 #include "support/synthetic_shapes.hpp"
 
 namespace geoskel::bench {
@@ -51,6 +53,20 @@ PointCloud make_tree_cloud(std::size_t point_count, std::uint64_t seed) {
   options.point_count = point_count;
   options.seed = seed;
   return test::sample_tube_surface(test::random_tree({}), options);
+}
+
+PointCloud make_planar_tree_cloud(std::size_t point_count, std::uint64_t seed) {
+  const test::Centerline truth = test::random_tree({});
+  test::SampleOptions options;
+  options.point_count = point_count;
+  options.seed = seed;
+  options.slice_axis = {0, 1, 0};
+  options.slice_spacing = test::planar_scan_spacing(truth, options, 10.0);
+  return test::sample_tube_surface(truth, options);
+}
+
+void write_tree_truth(const std::string& path) {
+  write_skeleton(test::to_skeleton(test::random_tree({})), path);
 }
 
 std::uint64_t write_binary_ply(const PointCloud& cloud, const std::string& path, PlyScalar scalar) {
