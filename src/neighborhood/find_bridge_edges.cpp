@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <iterator>
 #include <optional>
 
 #include "detail/point_kd_tree.hpp"
+#include "geoskel/geodesic_field.hpp"
 #include "neighborhood/bridge_edges.hpp"
 #include "neighborhood/morton_octree.hpp"
 #include "neighborhood/nearest_neighbor_lists.hpp"
@@ -61,11 +62,9 @@ bool add_bridges_of(std::uint32_t self, const PointCloud& cloud, const Vec3& u,
   return false;
 }
 
-constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-
 /// The point that `to`, looking back across a line along `u` towards `from`, sees on that side
 /// nearer than kReachBackShare times the bridge's length, among its `count` nearest
-/// `candidates`; kNone if there is none. A bridge joins two neighbouring contours only if each
+/// `candidates`; kNoVertex if there is none. A bridge joins two neighbouring contours only if each
 /// is about the other's nearest on that side. A contour that ends (the last slice through a
 /// branch) has nothing of its own tube beyond it, and its search on that side lands on another
 /// branch or skips slices; the point it lands on has its own next contour nearer.
@@ -79,11 +78,11 @@ std::uint32_t nearer_point_back(std::uint32_t from, std::uint32_t to, const Poin
     const std::uint32_t k = candidates[c];
     if (k == to) continue;
     const Vec3 d = cloud.points[k] - origin;
-    if (dot(d, d) >= limit2) return kNone;  // candidates come nearest first
+    if (dot(d, d) >= limit2) return kNoVertex;  // candidates come nearest first
     if (sin2_to_direction(d, u) < kAcrossSin2) continue;
     if (dot(d - u * dot(d, u), back_across) > 0.0) return k;
   }
-  return kNone;
+  return kNoVertex;
 }
 
 /// Whether `target` is within graph distance `bound` of `start` over the n-nearest-neighbour
@@ -122,18 +121,33 @@ bool along_own_contour(std::uint32_t start, std::uint32_t target, double bound,
 
 /// The candidates (self, target) that join neighbouring contours (see nearer_point_back and
 /// along_own_contour), each once as a sorted pair (i < j), sorted: the graph does not depend
-/// on the thread count.
+/// on the thread count. `along_pools` holds the kBridgePool nearest of each point of `along`
+/// (sorted), from the first search.
 template <class Direction>
 std::vector<Edge> reciprocal_bridges(const PointCloud& cloud, const NearestNeighborLists& lists,
                                      std::size_t n, const MortonOctree& index,
+                                     const std::vector<std::uint32_t>& along,
+                                     const NearestNeighborLists& along_pools,
                                      const std::vector<Edge>& candidates,
                                      const Direction& direction) {
   std::vector<std::uint32_t> targets(candidates.size());
   for (std::size_t c = 0; c < candidates.size(); ++c) targets[c] = candidates[c].second;
   std::sort(targets.begin(), targets.end());
   targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
-  const std::size_t pool = std::min(kBridgePool, cloud.size() - 1);
-  const NearestNeighborLists pools = find_nearest_neighbors_of(index, targets, pool);
+  // Most targets lie on a contour themselves, so their pools were found already; only the
+  // others are searched.
+  std::vector<std::uint32_t> others;
+  std::set_difference(targets.begin(), targets.end(), along.begin(), along.end(),
+                      std::back_inserter(others));
+  const std::size_t pool = along_pools.row_length;
+  const NearestNeighborLists other_pools = find_nearest_neighbors_of(index, others, pool);
+  auto pool_of = [&](std::uint32_t point) {
+    const auto a = std::lower_bound(along.begin(), along.end(), point);
+    if (a != along.end() && *a == point)
+      return along_pools.indices.data() + static_cast<std::size_t>(a - along.begin()) * pool;
+    const auto o = std::lower_bound(others.begin(), others.end(), point);
+    return other_pools.indices.data() + static_cast<std::size_t>(o - others.begin()) * pool;
+  };
   std::vector<char> keep(candidates.size());
   const auto signed_count = static_cast<std::int64_t>(candidates.size());
 #pragma omp parallel
@@ -143,14 +157,13 @@ std::vector<Edge> reciprocal_bridges(const PointCloud& cloud, const NearestNeigh
     for (std::int64_t s = 0; s < signed_count; ++s) {
       const auto c = static_cast<std::size_t>(s);
       const auto [from, to] = candidates[c];
-      const auto row = static_cast<std::size_t>(
-          std::lower_bound(targets.begin(), targets.end(), to) - targets.begin());
-      const std::uint32_t blocker = nearer_point_back(
-          from, to, cloud, direction(from), pools.indices.data() + row * pools.row_length, pool);
+      const std::uint32_t blocker =
+          nearer_point_back(from, to, cloud, direction(from), pool_of(to), pool);
       const double bound = kOwnContourDetour * distance(cloud.points[from], cloud.points[to]);
       keep[c] =
-          blocker == kNone || along_own_contour(from, blocker, bound, cloud, lists, n, reached) ? 1
-                                                                                                : 0;
+          blocker == kNoVertex || along_own_contour(from, blocker, bound, cloud, lists, n, reached)
+              ? 1
+              : 0;
     }
   }
   std::vector<Edge> edges;
@@ -241,16 +254,13 @@ std::vector<Edge> find_bridge_edges(const PointCloud& cloud, const NearestNeighb
   // A small contour (near the pole of a cap) is denser than the pool reaches across: the
   // points that found fewer than two bridges look again in the wide pool.
   std::vector<std::uint32_t> again;
-  {
-    const NearestNeighborLists pool_lists = find_nearest_neighbors_of(index, along, pool - 1);
-    for (std::size_t a = 0; a < along.size(); ++a) {
-      const std::uint32_t i = along[a];
-      const std::uint32_t* row = pool_lists.indices.data() + a * pool_lists.row_length;
-      if (!add_bridges_of(i, cloud, direction(i), row, pool - 1, per_point[a]) &&
-          wide_pool > pool) {
-        per_point[a].clear();
-        again.push_back(static_cast<std::uint32_t>(a));
-      }
+  const NearestNeighborLists pool_lists = find_nearest_neighbors_of(index, along, pool - 1);
+  for (std::size_t a = 0; a < along.size(); ++a) {
+    const std::uint32_t i = along[a];
+    const std::uint32_t* row = pool_lists.indices.data() + a * pool_lists.row_length;
+    if (!add_bridges_of(i, cloud, direction(i), row, pool - 1, per_point[a]) && wide_pool > pool) {
+      per_point[a].clear();
+      again.push_back(static_cast<std::uint32_t>(a));
     }
   }
   std::vector<std::uint32_t> again_points(again.size());
@@ -271,7 +281,7 @@ std::vector<Edge> find_bridge_edges(const PointCloud& cloud, const NearestNeighb
   std::vector<Edge> candidates;
   for (const std::vector<Edge>& bridges : per_point)
     candidates.insert(candidates.end(), bridges.begin(), bridges.end());
-  return reciprocal_bridges(cloud, lists, n, index, candidates, direction);
+  return reciprocal_bridges(cloud, lists, n, index, along, pool_lists, candidates, direction);
 }
 
 }  // namespace geoskel::detail
