@@ -1,109 +1,72 @@
-// Short arcs trusted by agreement along the tube. A single section's circle fit cannot tell a
-// short arc of a tube (a branch seen from one scanner position) from a jagged section of a
-// sparse scan that happens to fit a wide circle: both have a radius well over the spread of
-// their points. Along a tube seen from one side, though, every section is such an arc, and the
-// fits of successive sections agree: the same radius and the same offset from barycenter to
-// centre. Spurious fits scatter from one level to the next.
+// Axis points from cylinders fitted along the linked chains. A section's barycenter is its
+// tube's axis point only where the level cuts a whole ring straight across. On a tube seen
+// from one side (a single scanner position) the barycenter of the half ring is 0.64 r off the
+// axis, and where the geodesic front runs obliquely (one-sided tubes, bends, twists) a circle
+// in the section's own plane is an ellipse's best circle: on the one-sided helix of the suite
+// that plane was 30-55 degrees off the tube's axis and its circle 0.2-0.6 r off the axis.
+// Along a chain, though, the barycenters run parallel to the axis, which gives its direction,
+// and a cylinder through the section and its neighbours finds the axis however the level cuts
+// it. Fits that disagree with their neighbours along the chain are dropped: spurious fits
+// scatter from one level to the next.
 
 #include "sections/fit_arcs_along_chains.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "detail/grouped_indices.hpp"
+#include "detail/median.hpp"
 #include "refine/skeleton_children.hpp"
-#include "sections/fit_section_circle.hpp"
+#include "sections/fit_section_cylinder.hpp"
 
 namespace geoskel::detail {
 namespace {
 
-// Successive fits agree when their radii and their offsets (barycenter to centre) differ by
-// at most this share of the radius.
+// Successive fits agree when their radii differ by at most this share of the radius, and the
+// neighbour's centre lies as close to the section's axis.
 constexpr double kAgreement = 0.25;
 // How many nodes up and down the chain must agree.
 constexpr int kReach = 2;
-// No other section of the arc's level may be this many of its radii from its centre.
+// No other section of the level may be this many of the fit's radii from its centre: the other
+// arcs of a ring cut by a hole, or a branch close by at a junction, where the section is not
+// the whole of what the level sees of its tube.
 constexpr double kNearbySection = 4.0;
-// An arc is fitted to every k-th of its crossings, about this many at most: a circle is well
+// A fit takes every k-th crossing of a section, about this many at most: a cylinder is well
 // determined by far fewer, and the sections of a dense cloud are large (a thousand crossings
 // on average on the 1M-point benchmark tree, where this stage took 18 ms with all of them and
 // 10 ms with this cap).
 constexpr std::uint32_t kMaxFitPoints = 256;
+// The sections along the chain that give the axis direction (their barycenters' line) and
+// those that lend their points to the cylinder fit: at least this many steps each way, and
+// then on as long as their barycenters lie within this many radii (the section's spread) of
+// the section's own. A number of steps alone spans less of the tube the denser the cloud: at
+// 200k points three steps were a twentieth of a radius, and the barycenters' jitter turned the
+// axis by tens of degrees.
+constexpr int kTangentSteps = 3;
+constexpr double kTangentSpan = 1.0;
+constexpr int kStretchSteps = 1;
+constexpr double kStretchSpan = 0.5;
+constexpr int kMaxSteps = 32;
+// How far along the chain a section without an arc of its own looks each way for arcs to take
+// its axis point from (fill_between_arcs).
+constexpr int kFillSteps = 3;
 
 struct Fit {
   bool valid = false;
-  bool candidate = false;  // an arc fit, not yet trusted
-  Vec3 offset;
+  bool candidate = false;  // a cylinder fit, not yet trusted
+  Vec3 centre;
+  Vec3 axis;  // zero for split_sections' own circle (fitted in the section's plane)
   double radius = 0.0;
 };
 
 /// Whether split_sections trusted the section's own circle (its centre moved off the
 /// barycenter).
 bool has_trusted_circle(const Section& section) { return section.centre != section.centroid; }
-
-/// The crossings of the sections whose circle split_sections did not trust, grouped by
-/// section (rows for all sections; the trusted ones are empty): most sections of a cloud that
-/// sees its rings whole are trusted, and so this holds a small share of the crossings.
-GroupedIndices untrusted_crossings(const Sections& sections) {
-  const std::size_t count = sections.sections.size();
-  std::vector<char> untrusted(count);
-  for (std::size_t s = 0; s < count; ++s)
-    untrusted[s] = has_trusted_circle(sections.sections[s]) ? 0 : 1;
-  return GroupedIndices(sections.crossing_section.size(), count, [&](std::size_t c) {
-    const std::uint32_t s = sections.crossing_section[c];
-    return untrusted[s] != 0 ? std::int64_t{s} : std::int64_t{-1};
-  });
-}
-
-std::vector<Fit> section_fits(const PointCloud& cloud, const LevelSets& levels,
-                              const Sections& sections) {
-  const std::size_t count = sections.sections.size();
-  const GroupedIndices untrusted = untrusted_crossings(sections);
-  std::vector<Fit> fits(count);
-  const auto signed_count = static_cast<std::int64_t>(count);
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::int64_t i = 0; i < signed_count; ++i) {
-    const auto s = static_cast<std::size_t>(i);
-    const Section& section = sections.sections[s];
-    Fit& fit = fits[s];
-    if (has_trusted_circle(section)) {
-      fit = {true, false, section.centre - section.centroid, section.radius};
-      continue;
-    }
-    const std::span<const std::uint32_t> crossings = untrusted.of(s);
-    const std::size_t stride = std::max<std::size_t>(1, crossings.size() / kMaxFitPoints);
-    std::vector<Vec3> points;
-    points.reserve(crossings.size() / stride + 1);
-    for (std::size_t k = 0; k < crossings.size(); k += stride)
-      points.push_back(crossing_position(cloud, levels.crossings[crossings[k]]));
-    const SectionCircle arc = fit_section_arc(points, section.centroid, section.radius);
-    if (arc.fitted) fit = {true, true, arc.centre - section.centroid, arc.radius};
-  }
-  return fits;
-}
-
-/// Whether another section of the same level lies within kNearbySection radii of the arc's
-/// centre: the other arcs of a ring cut by a hole, or a branch close by at a junction, where
-/// the arc is not the whole of what the level sees of its tube.
-bool has_section_nearby(const Sections& sections, std::size_t s, const Fit& fit) {
-  const Section& section = sections.sections[s];
-  const Vec3 centre = section.centroid + fit.offset;
-  for (std::uint32_t t = sections.level_offsets[section.level];
-       t < sections.level_offsets[section.level + 1]; ++t) {
-    if (t != s && distance(sections.sections[t].centroid, centre) < kNearbySection * fit.radius)
-      return true;
-  }
-  return false;
-}
-
-bool agree(const Fit& a, const Fit& b) {
-  if (!a.valid || !b.valid) return false;
-  const double tolerance = kAgreement * a.radius;
-  return std::abs(a.radius - b.radius) <= tolerance && norm(a.offset - b.offset) <= tolerance;
-}
 
 /// The chain around each node: its parent and its only child (-1 where the chain ends, at a
 /// root, a leaf or a branch node).
@@ -124,18 +87,186 @@ Chains chains_of(const Skeleton& skeleton) {
   return chains;
 }
 
+/// Section s and up to `reach` sections each way along its chain.
+std::vector<std::size_t> chain_around(std::size_t s, const Chains& chains, int reach) {
+  std::vector<std::size_t> around{s};
+  for (const std::vector<std::int64_t>* step : {&chains.up, &chains.down}) {
+    std::int64_t next = (*step)[s];
+    for (int k = 0; k < reach && next >= 0; ++k, next = (*step)[static_cast<std::size_t>(next)])
+      around.push_back(static_cast<std::size_t>(next));
+  }
+  return around;
+}
+
+/// Section s and the sections each way along its chain: at least `steps`, then on while
+/// their barycenters lie within `span` of s's (and kMaxSteps at most).
+std::vector<std::size_t> chain_within(std::size_t s, const Chains& chains, const Sections& sections,
+                                      int steps, double span) {
+  const Vec3 from = sections.sections[s].centroid;
+  std::vector<std::size_t> around{s};
+  for (const std::vector<std::int64_t>* step : {&chains.up, &chains.down}) {
+    std::int64_t next = (*step)[s];
+    for (int k = 0; k < kMaxSteps && next >= 0;
+         ++k, next = (*step)[static_cast<std::size_t>(next)]) {
+      const auto t = static_cast<std::size_t>(next);
+      if (k >= steps && distance(sections.sections[t].centroid, from) > span) break;
+      around.push_back(t);
+    }
+  }
+  return around;
+}
+
+/// The tube's axis direction at section s: the principal direction of the barycenters of the
+/// sections up to kTangentReach steps each way along its chain. The barycenters of arcs seen
+/// from one side lie off the axis, but all by about the same offset, so their line runs along
+/// it. Nothing where the chain holds fewer than three sections.
+std::optional<Vec3> chain_tangent(std::size_t s, const Sections& sections, const Chains& chains) {
+  const std::vector<std::size_t> around =
+      chain_within(s, chains, sections, kTangentSteps, kTangentSpan * sections.sections[s].radius);
+  if (around.size() < 3) return std::nullopt;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const std::size_t t : around) {
+    const Vec3 c = sections.sections[t].centroid;
+    mean += Eigen::Vector3d(c.x, c.y, c.z);
+  }
+  mean /= static_cast<double>(around.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const std::size_t t : around) {
+    const Vec3 c = sections.sections[t].centroid;
+    const Eigen::Vector3d d = Eigen::Vector3d(c.x, c.y, c.z) - mean;
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  if (!(solver.eigenvalues()(2) > 0.0)) return std::nullopt;
+  const Eigen::Vector3d axis = solver.eigenvectors().col(2);
+  return Vec3{axis.x(), axis.y(), axis.z()};
+}
+
+/// Every k-th crossing of a section, about `limit` at most.
+void append_fit_points(const PointCloud& cloud, const LevelSets& levels,
+                       std::span<const std::uint32_t> crossings, std::size_t limit,
+                       std::vector<Vec3>& points) {
+  const std::size_t stride =
+      std::max<std::size_t>(1, crossings.size() / std::max<std::size_t>(1, limit));
+  for (std::size_t k = 0; k < crossings.size(); k += stride)
+    points.push_back(crossing_position(cloud, levels.crossings[crossings[k]]));
+}
+
+double median_distance(std::span<const Vec3> points, Vec3 to) {
+  std::vector<double> distances;
+  distances.reserve(points.size());
+  for (const Vec3& p : points) distances.push_back(distance(p, to));
+  return median_in_place(distances);
+}
+
+std::vector<Fit> section_fits(const PointCloud& cloud, const LevelSets& levels,
+                              const Sections& sections, const Chains& chains) {
+  const std::size_t count = sections.sections.size();
+  const GroupedIndices members(sections.crossing_section.size(), count, [&](std::size_t c) {
+    return std::int64_t{sections.crossing_section[c]};
+  });
+  std::vector<Fit> fits(count);
+  const auto signed_count = static_cast<std::int64_t>(count);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::int64_t i = 0; i < signed_count; ++i) {
+    const auto s = static_cast<std::size_t>(i);
+    const Section& section = sections.sections[s];
+    Fit& fit = fits[s];
+    const std::optional<Vec3> axis = chain_tangent(s, sections, chains);
+    if (!axis) {
+      if (has_trusted_circle(section)) fit = {true, false, section.centre, {}, section.radius};
+      continue;
+    }
+    std::vector<Vec3> own;
+    append_fit_points(cloud, levels, members.of(s), kMaxFitPoints, own);
+    const std::vector<std::size_t> around =
+        chain_within(s, chains, sections, kStretchSteps, kStretchSpan * section.radius);
+    std::vector<Vec3> stretch = own;
+    for (const std::size_t t : around) {
+      if (t != s)
+        append_fit_points(cloud, levels, members.of(t), kMaxFitPoints / around.size(), stretch);
+    }
+    const SectionCylinder cylinder = fit_section_cylinder(
+        stretch, section.centroid, median_distance(own, section.centroid), *axis);
+    if (cylinder.fitted) fit = {true, true, cylinder.centre, cylinder.axis, cylinder.radius};
+  }
+  return fits;
+}
+
+/// Whether another section of the same level lies within kNearbySection radii of the fit's
+/// centre.
+bool has_section_nearby(const Sections& sections, std::size_t s, const Fit& fit) {
+  const Section& section = sections.sections[s];
+  for (std::uint32_t t = sections.level_offsets[section.level];
+       t < sections.level_offsets[section.level + 1]; ++t) {
+    if (t != s && distance(sections.sections[t].centroid, fit.centre) < kNearbySection * fit.radius)
+      return true;
+  }
+  return false;
+}
+
+/// How far b's centre lies from a's axis (from a's centre where a has no axis).
+double off_axis(const Fit& a, const Fit& b) {
+  const Vec3 d = b.centre - a.centre;
+  if (dot(a.axis, a.axis) == 0.0) return norm(d);
+  return norm(d - dot(d, a.axis) * a.axis);
+}
+
+bool agree(const Fit& a, const Fit& b) {
+  if (!a.valid || !b.valid) return false;
+  const double tolerance = kAgreement * a.radius;
+  return std::abs(a.radius - b.radius) <= tolerance && off_axis(a, b) <= tolerance;
+}
+
 /// Whether the fits of at least kReach nodes along the chain, up to kReach each way, all
 /// agree with node s's.
 bool chain_agrees(std::size_t s, const std::vector<Fit>& fits, const Chains& chains) {
-  int neighbours = 0;
-  for (const std::vector<std::int64_t>* step : {&chains.up, &chains.down}) {
-    std::int64_t next = (*step)[s];
-    for (int k = 0; k < kReach && next >= 0; ++k, next = (*step)[static_cast<std::size_t>(next)]) {
-      if (!agree(fits[s], fits[static_cast<std::size_t>(next)])) return false;
-      ++neighbours;
-    }
+  const std::vector<std::size_t> around = chain_around(s, chains, kReach);
+  if (around.size() < kReach + 1) return false;
+  return std::all_of(around.begin() + 1, around.end(),
+                     [&](std::size_t t) { return agree(fits[s], fits[t]); });
+}
+
+/// The nearest section with an arc up to kFillSteps steps along `step`, -1 if none.
+std::int64_t nearest_arc(std::size_t s, const std::vector<std::int64_t>& step,
+                         const std::vector<ArcCentre>& arcs) {
+  std::int64_t next = step[s];
+  for (int k = 0; k < kFillSteps && next >= 0; ++k, next = step[static_cast<std::size_t>(next)]) {
+    if (arcs[static_cast<std::size_t>(next)].valid) return next;
   }
-  return neighbours >= kReach;
+  return -1;
+}
+
+/// Sections without an arc of their own between two arcs that agree take their axis point on
+/// the segment between those arcs' centres, where their barycenter projects onto it. These are
+/// mostly the pieces of a ring that a level split in two just past a short spur: the piece
+/// fits no cylinder, and once the spur is pruned its node, left at its barycenter, would stand
+/// 0.5-0.9 r off the axis between two nodes on it. Upwards the walk follows the parent
+/// whatever its other children, so that a piece just below a split is filled too.
+void fill_between_arcs(const Chains& chains, const Sections& sections, const Skeleton& skeleton,
+                       std::vector<ArcCentre>& arcs) {
+  std::vector<std::int64_t> parents(skeleton.size());
+  for (std::size_t s = 0; s < skeleton.size(); ++s) parents[s] = skeleton.nodes[s].parent;
+  const std::vector<ArcCentre> fitted = arcs;
+  for (std::size_t s = 0; s < arcs.size(); ++s) {
+    if (fitted[s].valid) continue;
+    const std::int64_t up = nearest_arc(s, parents, fitted);
+    const std::int64_t down = nearest_arc(s, chains.down, fitted);
+    if (up < 0 || down < 0) continue;
+    const ArcCentre& a = fitted[static_cast<std::size_t>(up)];
+    const ArcCentre& b = fitted[static_cast<std::size_t>(down)];
+    if (std::abs(a.radius - b.radius) > kAgreement * std::max(a.radius, b.radius)) continue;
+    const Vec3 ab = b.centre - a.centre;
+    const double length_squared = dot(ab, ab);
+    const Vec3 centroid = sections.sections[s].centroid;
+    const double t = length_squared > 0.0
+                         ? std::clamp(dot(centroid - a.centre, ab) / length_squared, 0.0, 1.0)
+                         : 0.0;
+    const Vec3 centre = a.centre + t * ab;
+    const double radius = a.radius + t * (b.radius - a.radius);
+    if (distance(centre, centroid) > radius) continue;  // not a piece of this tube
+    arcs[s] = {true, skeleton.nodes[s].position, centre, radius};
+  }
 }
 
 }  // namespace
@@ -145,30 +276,26 @@ std::vector<ArcCentre> fit_arcs_along_chains(const PointCloud& cloud, const Leve
   const std::size_t count = sections.sections.size();
   std::vector<ArcCentre> arcs(count);
   if (skeleton.size() != count || count == 0) return arcs;  // not link_sections' output
-  const std::vector<Fit> fits = section_fits(cloud, levels, sections);
   const Chains chains = chains_of(skeleton);
+  const std::vector<Fit> fits = section_fits(cloud, levels, sections, chains);
   for (std::size_t s = 0; s < count; ++s) {
     const Fit& fit = fits[s];
     if (!fit.candidate || has_section_nearby(sections, s, fit) || !chain_agrees(s, fits, chains))
       continue;
-    arcs[s] = {true, skeleton.nodes[s].position, sections.sections[s].centroid + fit.offset,
-               fit.radius};
+    arcs[s] = {true, skeleton.nodes[s].position, fit.centre, fit.radius};
   }
+  fill_between_arcs(chains, sections, skeleton, arcs);
   return arcs;
 }
 
 void move_nodes_to_arc_centres(const std::vector<ArcCentre>& arcs,
                                const std::vector<std::int32_t>& remap, Skeleton& skeleton) {
   const std::size_t count = std::min(arcs.size(), remap.size());
-  std::vector<std::uint32_t> sources(skeleton.size(), 0);
-  for (std::size_t s = 0; s < count; ++s) {
-    if (remap[s] >= 0) ++sources[static_cast<std::size_t>(remap[s])];
-  }
   for (std::size_t s = 0; s < count; ++s) {
     if (!arcs[s].valid || remap[s] < 0) continue;
     const auto target = static_cast<std::size_t>(remap[s]);
     SkeletonNode& node = skeleton.nodes[target];
-    if (sources[target] != 1 || node.position != arcs[s].from) continue;
+    if (node.position != arcs[s].from) continue;
     node.position = arcs[s].centre;
     node.radius = arcs[s].radius;
   }

@@ -7,12 +7,12 @@
 
 namespace geoskel::detail {
 
-/// Where a node of link_sections' skeleton (node i is section i) is a short arc of its tube
-/// (a branch seen from one side, under about 155 degrees of its ring) whose neighbours along
-/// the tube agree with its circle: the circle's centre and radius.
+/// Where a node of link_sections' skeleton (node i is section i) lies on a chain whose
+/// cylinder fits agree (a stretch of tube, whole or seen from one side, cut straight or
+/// obliquely by its levels): the axis point of its section and the tube's radius.
 struct ArcCentre {
   bool valid = false;
-  Vec3 from;  ///< the node's position as linked (its section's barycenter)
+  Vec3 from;  ///< the node's position as linked
   Vec3 centre;
   double radius = 0.0;
 };

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <utility>
 
 #include "detail/median.hpp"
 #include "sections/fit_section_circle.hpp"
@@ -20,24 +21,30 @@ constexpr double kMaxRadiusOverSpread = 1.6;
 // radius (noise of 10 % of r stays well below this; a figure-eight of two merged rings does not).
 constexpr double kMaxMedianDeviation = 0.12;
 constexpr std::size_t kMinPoints = 8;
-// An arc fit (fit_section_arc) may have a radius up to this many times the spread, that of an
-// arc of about 80 degrees (1.6 is about 155). It is trusted only where its neighbours along the
-// tube agree with it.
-constexpr double kMaxArcRadiusOverSpread = 3.0;
 
-SectionCircle fit_circle(std::span<const Vec3> points, Vec3 barycenter, double spread,
-                         double max_radius_over_spread) {
-  SectionCircle out{barycenter, spread, false};
-  if (points.size() < kMinPoints || !(spread > 0.0)) return out;
+/// The plane of the points' two widest directions, as two unit vectors.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> best_fit_plane(std::span<const Vec3> points,
+                                                           Vec3 barycenter) {
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (const Vec3& p : points) {
     const Eigen::Vector3d d(p.x - barycenter.x, p.y - barycenter.y, p.z - barycenter.z);
     scatter += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> plane(scatter);
-  const Eigen::Vector3d u = plane.eigenvectors().col(2);
-  const Eigen::Vector3d v = plane.eigenvectors().col(1);
-  // Kasa's algebraic fit: x^2 + y^2 = 2 a x + 2 b y + c, linear in (a, b, c).
+  return {plane.eigenvectors().col(2), plane.eigenvectors().col(1)};
+}
+
+/// Two unit vectors spanning the plane across `axis`.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> plane_normal_to(Vec3 axis) {
+  const Eigen::Vector3d t = Eigen::Vector3d(axis.x, axis.y, axis.z).normalized();
+  const Eigen::Vector3d u = t.unitOrthogonal();
+  return {u, t.cross(u)};
+}
+
+/// Kasa's algebraic circle in the plane spanned by u and v through the barycenter:
+/// x^2 + y^2 = 2 a x + 2 b y + c, linear in (a, b, c). The radius is 0 where there is none.
+SectionCircle kasa_circle(std::span<const Vec3> points, Vec3 barycenter, const Eigen::Vector3d& u,
+                          const Eigen::Vector3d& v) {
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (const Vec3& p : points) {
@@ -50,11 +57,24 @@ SectionCircle fit_circle(std::span<const Vec3> points, Vec3 barycenter, double s
   }
   const Eigen::Vector3d abc = normal.ldlt().solve(rhs);
   const double radius_squared = abc(2) + abc(0) * abc(0) + abc(1) * abc(1);
-  if (!std::isfinite(radius_squared) || radius_squared <= 0.0) return out;
-  const double radius = std::sqrt(radius_squared);
+  if (!std::isfinite(radius_squared) || radius_squared <= 0.0) return {barycenter, 0.0, false};
   const Eigen::Vector3d shift = abc(0) * u + abc(1) * v;
-  if (radius > max_radius_over_spread * spread || shift.norm() > radius) return out;
-  const Vec3 centre{barycenter.x + shift.x(), barycenter.y + shift.y(), barycenter.z + shift.z()};
+  return {{barycenter.x + shift.x(), barycenter.y + shift.y(), barycenter.z + shift.z()},
+          std::sqrt(radius_squared),
+          true};
+}
+
+}  // namespace
+
+SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread) {
+  SectionCircle out{barycenter, spread, false};
+  if (points.size() < kMinPoints || !(spread > 0.0)) return out;
+  const auto [u, v] = best_fit_plane(points, barycenter);
+  const SectionCircle circle = kasa_circle(points, barycenter, u, v);
+  if (!circle.fitted) return out;
+  const double radius = circle.radius;
+  const Vec3 centre = circle.centre;
+  if (radius > kMaxRadiusOverSpread * spread || distance(centre, barycenter) > radius) return out;
   std::vector<double> distances;
   distances.reserve(points.size());
   for (const Vec3& p : points) distances.push_back(distance(p, centre));
@@ -65,14 +85,9 @@ SectionCircle fit_circle(std::span<const Vec3> points, Vec3 barycenter, double s
   return {centre, median_in_place(distances), true};
 }
 
-}  // namespace
-
-SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread) {
-  return fit_circle(points, barycenter, spread, kMaxRadiusOverSpread);
-}
-
-SectionCircle fit_section_arc(std::span<const Vec3> points, Vec3 barycenter, double spread) {
-  return fit_circle(points, barycenter, spread, kMaxArcRadiusOverSpread);
+SectionCircle circle_across(std::span<const Vec3> points, Vec3 barycenter, Vec3 axis) {
+  const auto [u, v] = plane_normal_to(axis);
+  return kasa_circle(points, barycenter, u, v);
 }
 
 }  // namespace geoskel::detail

@@ -16,9 +16,8 @@ struct SectionCircle {
 /// the barycenter and `spread` when the points do not look like an arc of a tube.
 SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread);
 
-/// The same fit with a looser limit on its radius against the spread of the points: an arc
-/// shorter than about 155 degrees has a radius over 1.6 times that spread. Only trusted where
-/// its neighbours along the tube agree (see fit_arcs_along_chains).
-SectionCircle fit_section_arc(std::span<const Vec3> points, Vec3 barycenter, double spread);
+/// The least-squares circle of the points projected along `axis`, whatever it looks like
+/// (radius 0 and not fitted where the points are degenerate).
+SectionCircle circle_across(std::span<const Vec3> points, Vec3 barycenter, Vec3 axis);
 
 }  // namespace geoskel::detail

@@ -141,8 +141,9 @@ TEST(ExtractSkeleton, OutliersAreLeftOutAndCounted) {
 
 TEST(ExtractSkeleton, ATubeSeenFromOneSideKeepsItsAxis) {
   // A single scanner position sees half of every ring: the barycenter of a half ring lies
-  // 2r/pi = 0.64 r off the axis, the fitted circle's centre on it. Rings seen over less than
-  // about 155 degrees are moved onto their circles by fit_arcs_along_chains (0.26 r without).
+  // 2r/pi = 0.64 r off the axis, the fitted cylinder's axis on it (fit_arcs_along_chains:
+  // 0.12 r; 0.26 r with circles in the sections' own planes, 0.2 r without the pieces of split
+  // rings filled in from the arcs around them).
   test::SampleOptions options;
   options.point_count = 20000;
   options.view_direction = {1.0, 0.3, 0.2};

@@ -121,17 +121,45 @@ TEST(FitArcsAlongChains, FitsThatDisagreeAlongTheChainAreNotTrusted) {
   }
 }
 
-TEST(FitArcsAlongChains, AnotherSectionOfTheLevelNearbyBlocksTheArc) {
-  // Level 6 also has the rest of its ring, split off as by a hole: its arc is not trusted;
-  // the levels around it are.
+TEST(FitArcsAlongChains, AnotherSectionOfTheLevelNearbyBlocksTheFitButNotTheAxis) {
+  // Level 6 also has the rest of its ring, split off as by a hole: its own fit is not trusted,
+  // but it lies between arcs that agree and takes its axis point from them. The split-off
+  // piece is on no chain and keeps its barycenter.
   const TubeScene scene = TubeScene::chain(
       12, [](std::uint32_t) { return 1.0; }, 6);
   const std::vector<ArcCentre> arcs =
       fit_arcs_along_chains(scene.cloud, scene.levels, scene.sections, scene.skeleton);
   for (std::size_t s = 0; s < arcs.size(); ++s) {
     const std::uint32_t level = scene.sections.sections[s].level;
-    EXPECT_EQ(arcs[s].valid, level != 6) << "section " << s << " level " << level;
+    const bool split_off = scene.skeleton.nodes[s].parent < 0 && s > 0;
+    ASSERT_EQ(arcs[s].valid, !split_off) << "section " << s << " level " << level;
+    if (split_off) continue;
+    EXPECT_NEAR(arcs[s].centre.x, 0.0, 1e-9) << "section " << s;
+    EXPECT_NEAR(arcs[s].centre.y, 0.0, 1e-9) << "section " << s;
+    EXPECT_NEAR(arcs[s].centre.z, 0.2 * level, 1e-9) << "section " << s;
   }
+}
+
+TEST(FitArcsAlongChains, APieceOfARingJustPastASpurTakesTheAxisAroundIt) {
+  // Level 5 splits into the tube's arc and a spur (the split-off section, now a child of level
+  // 4): the arc's own fit is blocked by the spur's section beside it, and its chain upwards
+  // ends at level 4, which has two children. It still lies between level 4's arc and level
+  // 6's, and moves onto the axis; the spur does not.
+  TubeScene scene = TubeScene::chain(
+      12, [](std::uint32_t) { return 1.0; }, 5);
+  const std::size_t arc = 5;
+  const std::size_t spur = 6;
+  ASSERT_EQ(scene.sections.sections[spur].level, 5u);
+  ASSERT_EQ(scene.skeleton.nodes[spur].parent, -1);
+  scene.skeleton.nodes[spur].parent = 4;
+  const std::vector<ArcCentre> arcs =
+      fit_arcs_along_chains(scene.cloud, scene.levels, scene.sections, scene.skeleton);
+  ASSERT_TRUE(arcs[arc].valid);
+  EXPECT_NEAR(arcs[arc].centre.x, 0.0, 1e-9);
+  EXPECT_NEAR(arcs[arc].centre.y, 0.0, 1e-9);
+  EXPECT_NEAR(arcs[arc].centre.z, 1.0, 1e-9);
+  EXPECT_NEAR(arcs[arc].radius, 1.0, 1e-9);
+  EXPECT_FALSE(arcs[spur].valid);
 }
 
 TEST(FitArcsAlongChains, TooShortAChainIsNotTrusted) {
@@ -150,7 +178,7 @@ TEST(MoveNodesToArcCentres, OnlyNodesStillWhereTheyWereLinkedMove) {
   skeleton.nodes[2].position = {5, 5, 5};  // moved by the refine stage
   std::vector<ArcCentre> arcs(5);
   arcs[0] = {true, {1, 0, 0}, {0, 0, 0}, 2.0};  // alone on node 0, unchanged: moves
-  arcs[1] = {true, {1, 0, 1}, {0, 0, 1}, 2.0};  // node 1 also holds linked node 2 (merged)
+  arcs[1] = {true, {1, 0, 1}, {0, 0, 1}, 2.0};  // node 1 also holds linked node 2: moves
   arcs[2] = {false, {}, {}, 0.0};
   arcs[3] = {true, {1, 0, 2}, {0, 0, 2}, 2.0};  // node 2 is no longer where it was linked
   arcs[4] = {true, {1, 0, 3}, {0, 0, 3}, 2.0};  // removed
@@ -158,7 +186,7 @@ TEST(MoveNodesToArcCentres, OnlyNodesStillWhereTheyWereLinkedMove) {
   move_nodes_to_arc_centres(arcs, remap, skeleton);
   EXPECT_EQ(skeleton.nodes[0].position, (Vec3{0, 0, 0}));
   EXPECT_EQ(skeleton.nodes[0].radius, 2.0);
-  EXPECT_EQ(skeleton.nodes[1].position, (Vec3{1, 0, 1}));
+  EXPECT_EQ(skeleton.nodes[1].position, (Vec3{0, 0, 1}));
   EXPECT_EQ(skeleton.nodes[2].position, (Vec3{5, 5, 5}));
 }
 
