@@ -36,10 +36,9 @@ constexpr int kReach = 2;
 // arcs of a ring cut by a hole, or a branch close by at a junction, where the section is not
 // the whole of what the level sees of its tube.
 constexpr double kNearbySection = 4.0;
-// A fit takes every k-th crossing of a section, about this many at most: a cylinder is well
-// determined by far fewer, and the sections of a dense cloud are large (a thousand crossings
-// on average on the 1M-point benchmark tree, where this stage took 18 ms with all of them and
-// 10 ms with this cap).
+// A fit takes every k-th crossing of a section, about this many at most (and as many from its
+// neighbours together): the sections of a dense cloud are large, a thousand crossings on
+// average on the 1M-point benchmark tree. At 128 the U at 200k points lost 0.02 r.
 constexpr std::uint32_t kMaxFitPoints = 256;
 // The sections along the chain that give the axis direction (their barycenters' line) and
 // those that lend their points to the cylinder fit: at least this many steps each way, and
