@@ -32,10 +32,13 @@ namespace {
 constexpr double kAgreement = 0.25;
 // How many nodes up and down the chain must agree.
 constexpr int kReach = 2;
-// No other section of the level may be this many of the fit's radii from its centre: the other
-// arcs of a ring cut by a hole, or a branch close by at a junction, where the section is not
-// the whole of what the level sees of its tube.
-constexpr double kNearbySection = 4.0;
+// No other section of the level may be this many of the fit's radii from its centre: there
+// the level holds another piece of the same ring (a ring cut by a hole, whose pieces all have
+// their barycenters inside it), and the section is not the whole of what the level sees of its
+// tube. Branches nearby at a junction do not count: the cylinder through the section and its
+// neighbours finds the axis beside them (at 4 r, which excluded them too, the one-sided rows
+// were 0.01-0.03 r worse and T 0.02 r).
+constexpr double kNearbySection = 1.0;
 // A fit takes every k-th crossing of a section, about this many at most (and as many from its
 // neighbours together): the sections of a dense cloud are large, a thousand crossings on
 // average on the 1M-point benchmark tree. At 128 the U at 200k points lost 0.02 r.
