@@ -22,6 +22,7 @@
 #include "detail/grouped_indices.hpp"
 #include "detail/median.hpp"
 #include "refine/skeleton_children.hpp"
+#include "sections/fit_section_circle.hpp"
 #include "sections/fit_section_cylinder.hpp"
 
 namespace geoskel::detail {
@@ -188,9 +189,18 @@ std::vector<Fit> section_fits(const PointCloud& cloud, const LevelSets& levels,
       if (t != s)
         append_fit_points(cloud, levels, members.of(t), kMaxFitPoints / around.size(), stretch);
     }
-    const SectionCylinder cylinder = fit_section_cylinder(
-        stretch, section.centroid, median_distance(own, section.centroid), *axis);
-    if (cylinder.fitted) fit = {true, true, cylinder.centre, cylinder.axis, cylinder.radius};
+    const double spread = median_distance(own, section.centroid);
+    const SectionCylinder cylinder = fit_section_cylinder(stretch, section.centroid, spread, *axis);
+    if (cylinder.fitted) {
+      fit = {true, true, cylinder.centre, cylinder.axis, cylinder.radius};
+      continue;
+    }
+    // No straight cylinder through the stretch (a tight bend, the last sections before a tip
+    // or a junction): the section's own circle across the chain's axis, if it is a clean arc.
+    // On the suite's one-sided rows this took the cylinder 0.07 -> 0.02 r, trunk+twig 0.21 ->
+    // 0.15 r and the five-limb star 0.14 -> 0.11 r.
+    const SectionCircle ring = fit_circle_across(own, section.centroid, spread, *axis);
+    if (ring.fitted) fit = {true, true, ring.centre, *axis, ring.radius};
   }
   return fits;
 }

@@ -21,6 +21,14 @@ constexpr double kMaxRadiusOverSpread = 1.6;
 // radius (noise of 10 % of r stays well below this; a figure-eight of two merged rings does not).
 constexpr double kMaxMedianDeviation = 0.12;
 constexpr std::size_t kMinPoints = 8;
+// fit_circle_across is the fallback where no cylinder fits a stretch of the tube (a tight bend,
+// the last sections before a tip or a junction): it may be a shorter arc (up to 3x the spread,
+// about 80 degrees), but its points must lie on it twice as closely as a trusted section
+// circle's, and there must be a few more of them. At 12 % it took the U's noisy rows 0.01-0.02 r
+// worse; at 6 % no row lost more than 0.007 r.
+constexpr double kMaxAcrossRadiusOverSpread = 3.0;
+constexpr double kMaxAcrossDeviation = 0.06;
+constexpr std::size_t kMinAcrossPoints = 12;
 
 /// The plane of the points' two widest directions, as two unit vectors.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> best_fit_plane(std::span<const Vec3> points,
@@ -88,6 +96,25 @@ SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, 
 SectionCircle circle_across(std::span<const Vec3> points, Vec3 barycenter, Vec3 axis) {
   const auto [u, v] = plane_normal_to(axis);
   return kasa_circle(points, barycenter, u, v);
+}
+
+SectionCircle fit_circle_across(std::span<const Vec3> points, Vec3 barycenter, double spread,
+                                Vec3 axis) {
+  SectionCircle out{barycenter, spread, false};
+  if (points.size() < kMinAcrossPoints || !(spread > 0.0)) return out;
+  const auto [u, v] = plane_normal_to(axis);
+  const SectionCircle circle = kasa_circle(points, barycenter, u, v);
+  if (!circle.fitted || circle.radius > kMaxAcrossRadiusOverSpread * spread ||
+      distance(circle.centre, barycenter) > circle.radius)
+    return out;
+  std::vector<double> deviations;
+  deviations.reserve(points.size());
+  for (const Vec3& p : points) {
+    const Eigen::Vector3d d(p.x - circle.centre.x, p.y - circle.centre.y, p.z - circle.centre.z);
+    deviations.push_back(std::abs(std::hypot(d.dot(u), d.dot(v)) - circle.radius));
+  }
+  if (median_in_place(deviations) > kMaxAcrossDeviation * circle.radius) return out;
+  return circle;
 }
 
 }  // namespace geoskel::detail

@@ -20,4 +20,10 @@ SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, 
 /// (radius 0 and not fitted where the points are degenerate).
 SectionCircle circle_across(std::span<const Vec3> points, Vec3 barycenter, Vec3 axis);
 
+/// circle_across, trusted only where the points look like an arc of the tube seen along the
+/// axis (radius up to 3x their spread, centre within a radius of the barycenter, points within
+/// 6 % of it); the barycenter and `spread` otherwise.
+SectionCircle fit_circle_across(std::span<const Vec3> points, Vec3 barycenter, double spread,
+                                Vec3 axis);
+
 }  // namespace geoskel::detail

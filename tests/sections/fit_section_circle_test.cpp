@@ -69,5 +69,41 @@ TEST(FitSectionCircle, TooFewOrDegeneratePointsKeepTheBarycenter) {
   EXPECT_FALSE(fit_section_circle(line, mean_of(line), 0.5).fitted);
 }
 
+TEST(FitCircleAcross, AnObliqueHalfRingSeenAlongItsAxisFindsTheAxis) {
+  // A half ring of the tube of radius 1 around the z axis, cut by the plane z = x: in its own
+  // plane it is half an ellipse, whose best circle is off the axis; seen along z it is a circle.
+  std::vector<Vec3> points;
+  for (int i = 0; i < 40; ++i) {
+    const double a = -0.5 * kPi + kPi * i / 39.0;
+    points.push_back({std::cos(a), std::sin(a), std::cos(a)});
+  }
+  const Vec3 barycenter = mean_of(points);
+  const SectionCircle across = fit_circle_across(points, barycenter, 1.0, Vec3{0, 0, 1});
+  ASSERT_TRUE(across.fitted);
+  EXPECT_NEAR(std::hypot(across.centre.x, across.centre.y), 0.0, 1e-9);
+  EXPECT_NEAR(across.radius, 1.0, 1e-9);
+  const SectionCircle own_plane = fit_section_circle(points, barycenter, 1.0);
+  if (own_plane.fitted) {
+    EXPECT_GT(std::hypot(own_plane.centre.x, own_plane.centre.y), 0.05);
+  }
+}
+
+TEST(FitCircleAcross, TwoMergedRingsKeepTheBarycenter) {
+  // A figure-eight across the axis, as a level right at a junction, tilted along the axis as an
+  // oblique cut: seen along the axis, no circle.
+  std::vector<Vec3> eight;
+  for (int i = 0; i < 40; ++i) {
+    const double a = 2 * kPi * i / 40.0;
+    for (const double x : {-1.0, 1.0}) {
+      const Vec3 p{x + std::cos(a), std::sin(a), 0.0};
+      eight.push_back({p.x, p.y, 0.7 * p.x});
+    }
+  }
+  const Vec3 barycenter = mean_of(eight);
+  const SectionCircle across = fit_circle_across(eight, barycenter, 1.0, Vec3{0, 0, 1});
+  EXPECT_FALSE(across.fitted);
+  EXPECT_EQ(across.centre, barycenter);
+}
+
 }  // namespace
 }  // namespace geoskel::detail
