@@ -61,7 +61,7 @@ constexpr int kFillSteps = 3;
 
 struct Fit {
   bool valid = false;
-  bool candidate = false;  // a cylinder fit, not yet trusted
+  bool candidate = false;  // a fit along the chain (cylinder or circle across), not yet trusted
   Vec3 centre;
   Vec3 axis;  // zero for split_sections' own circle (fitted in the section's plane)
   double radius = 0.0;
@@ -120,9 +120,9 @@ std::vector<std::size_t> chain_within(std::size_t s, const Chains& chains, const
 }
 
 /// The tube's axis direction at section s: the principal direction of the barycenters of the
-/// sections up to kTangentReach steps each way along its chain. The barycenters of arcs seen
-/// from one side lie off the axis, but all by about the same offset, so their line runs along
-/// it. Nothing where the chain holds fewer than three sections.
+/// sections around it along its chain (chain_within, kTangentSteps and kTangentSpan). The
+/// barycenters of arcs seen from one side lie off the axis, but all by about the same offset, so
+/// their line runs along it. Nothing where the chain holds fewer than three sections.
 std::optional<Vec3> chain_tangent(std::size_t s, const Sections& sections, const Chains& chains) {
   const std::vector<std::size_t> around =
       chain_within(s, chains, sections, kTangentSteps, kTangentSpan * sections.sections[s].radius);

@@ -20,9 +20,10 @@ struct ArcCentre {
 std::vector<ArcCentre> fit_arcs_along_chains(const PointCloud& cloud, const LevelSets& levels,
                                              const Sections& sections, const Skeleton& skeleton);
 
-/// Moves each refined node that is still where a valid arc's node was linked (not merged or
-/// moved by the refine stage) to the arc's centre, with its radius. `remap` maps linked nodes
-/// to refined ones (-1: removed).
+/// Moves each refined node that is still where a valid arc's node was linked (not moved by the
+/// refine stage; it may hold other linked nodes too, such as the pruned spurs mapped onto it)
+/// to the arc's centre, with its radius. `remap` maps linked nodes to refined ones (-1:
+/// removed).
 void move_nodes_to_arc_centres(const std::vector<ArcCentre>& arcs,
                                const std::vector<std::int32_t>& remap, Skeleton& skeleton);
 
