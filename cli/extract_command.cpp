@@ -307,8 +307,8 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
                 "tree (fronts that split around a hole and stopped where they met again) and "
                 "the arcs of rings cut by a hole, which are removed or merged by default");
   cmd->add_flag("--no-circle-fit", options.no_circle_fit,
-                "Axis points are the sections' barycenters (the paper) instead of fitted circle "
-                "centres");
+                "Axis points are the sections' barycenters (the paper) instead of the centres of "
+                "fitted circles and cylinders");
   cmd->add_flag("--no-contour-bridges", options.no_contour_bridges,
                 "Do not link contours whose points' nearest neighbours all lie along a line "
                 "(planar scans, scan lines) across their gaps");
