@@ -1,7 +1,9 @@
 // The axis point of a section by a circle fit. The barycenter of a section is its axis point
 // only when the ring is whole: a ring seen from one side (a single scanner position, the
 // shadowed half of a branch) has its barycenter 2r/pi = 0.64 r off the axis toward the scanner.
-// A least-squares circle in the section's own plane finds the centre of the arc instead.
+// A least-squares circle in the section's own plane finds the centre of the arc instead; where
+// the tube's direction is known (along the linked chains), the circle across that direction
+// does so however obliquely the level cuts the tube.
 
 #include <Eigen/Dense>
 #include <cmath>
