@@ -90,15 +90,23 @@ Chains chains_of(const Skeleton& skeleton) {
   return chains;
 }
 
-/// Section s and up to `reach` sections each way along its chain.
-std::vector<std::size_t> chain_around(std::size_t s, const Chains& chains, int reach) {
+/// Section s and the sections after it each way along its chain, for as long as
+/// `go_on(k, t)` holds for the k-th step, onto section t.
+template <class GoOn>
+std::vector<std::size_t> walk_chain(std::size_t s, const Chains& chains, const GoOn& go_on) {
   std::vector<std::size_t> around{s};
   for (const std::vector<std::int64_t>* step : {&chains.up, &chains.down}) {
     std::int64_t next = (*step)[s];
-    for (int k = 0; k < reach && next >= 0; ++k, next = (*step)[static_cast<std::size_t>(next)])
+    for (int k = 0; next >= 0 && go_on(k, static_cast<std::size_t>(next));
+         ++k, next = (*step)[static_cast<std::size_t>(next)])
       around.push_back(static_cast<std::size_t>(next));
   }
   return around;
+}
+
+/// Section s and up to `reach` sections each way along its chain.
+std::vector<std::size_t> chain_around(std::size_t s, const Chains& chains, int reach) {
+  return walk_chain(s, chains, [reach](int k, std::size_t) { return k < reach; });
 }
 
 /// Section s and the sections each way along its chain: at least `steps`, then on while
@@ -106,17 +114,9 @@ std::vector<std::size_t> chain_around(std::size_t s, const Chains& chains, int r
 std::vector<std::size_t> chain_within(std::size_t s, const Chains& chains, const Sections& sections,
                                       int steps, double span) {
   const Vec3 from = sections.sections[s].centroid;
-  std::vector<std::size_t> around{s};
-  for (const std::vector<std::int64_t>* step : {&chains.up, &chains.down}) {
-    std::int64_t next = (*step)[s];
-    for (int k = 0; k < kMaxSteps && next >= 0;
-         ++k, next = (*step)[static_cast<std::size_t>(next)]) {
-      const auto t = static_cast<std::size_t>(next);
-      if (k >= steps && distance(sections.sections[t].centroid, from) > span) break;
-      around.push_back(t);
-    }
-  }
-  return around;
+  return walk_chain(s, chains, [&](int k, std::size_t t) {
+    return k < kMaxSteps && (k < steps || distance(sections.sections[t].centroid, from) <= span);
+  });
 }
 
 /// The tube's axis direction at section s: the principal direction of the barycenters of the
