@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "detail/grouped_indices.hpp"
-#include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
 #include "refine/skeleton_children.hpp"
 #include "refine/skeleton_runs.hpp"
@@ -80,11 +79,8 @@ detail::SectionCircle one_ring(const std::vector<Vec3>& points, Vec3 near, doubl
   Vec3 sum;
   for (const Vec3& p : points) sum += p;
   const Vec3 barycenter = sum / static_cast<double>(points.size());
-  std::vector<double> spread;
-  spread.reserve(points.size());
-  for (const Vec3& p : points) spread.push_back(distance(p, barycenter));
   detail::SectionCircle ring =
-      detail::fit_section_circle(points, barycenter, detail::median_in_place(spread));
+      detail::fit_section_circle(points, barycenter, detail::median_distance(points, barycenter));
   ring.fitted = ring.fitted && std::abs(ring.radius - radius) <= kRadiusTolerance * radius &&
                 distance(ring.centre, near) <= kMaxCentreOffset * radius;
   return ring;

@@ -20,7 +20,6 @@
 #include <vector>
 
 #include "detail/grouped_indices.hpp"
-#include "detail/median.hpp"
 #include "refine/skeleton_children.hpp"
 #include "sections/fit_section_circle.hpp"
 #include "sections/fit_section_cylinder.hpp"
@@ -153,13 +152,6 @@ void append_fit_points(const PointCloud& cloud, const LevelSets& levels,
       std::max<std::size_t>(1, crossings.size() / std::max<std::size_t>(1, limit));
   for (std::size_t k = 0; k < crossings.size(); k += stride)
     points.push_back(crossing_position(cloud, levels.crossings[crossings[k]]));
-}
-
-double median_distance(std::span<const Vec3> points, Vec3 to) {
-  std::vector<double> distances;
-  distances.reserve(points.size());
-  for (const Vec3& p : points) distances.push_back(distance(p, to));
-  return median_in_place(distances);
 }
 
 std::vector<Fit> section_fits(const PointCloud& cloud, const LevelSets& levels,

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "detail/median.hpp"
 #include "sections/fit_section_circle.hpp"
@@ -75,6 +76,13 @@ SectionCircle kasa_circle(std::span<const Vec3> points, Vec3 barycenter, const E
 }
 
 }  // namespace
+
+double median_distance(std::span<const Vec3> points, Vec3 to) {
+  std::vector<double> distances;
+  distances.reserve(points.size());
+  for (const Vec3& p : points) distances.push_back(distance(p, to));
+  return median_in_place(distances);
+}
 
 SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread) {
   SectionCircle out{barycenter, spread, false};

@@ -12,6 +12,10 @@ struct SectionCircle {
   bool fitted = false;  ///< false: the fit was not trusted and centre is the barycenter
 };
 
+/// The median distance of the points to `to`: the spread of a section about its barycenter that
+/// the fits below compare their radius with (0 for no points).
+double median_distance(std::span<const Vec3> points, Vec3 to);
+
 /// A least-squares circle through a section's points, in their best-fit plane; falls back to
 /// the barycenter and `spread` when the points do not look like an arc of a tube.
 SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread);
