@@ -1,13 +1,16 @@
 // quality_benchmark [--quick] [--default-only] [--presets] [--only TEXT] [--real-only]
-//                   [--markdown FILE] [DATA_FOLDER]
+//                   [--markdown FILE] [--dump FOLDER] [DATA_FOLDER]
 //
 // Skeleton quality of geoskel's default against the paper's method (and, with --presets, the
 // three presets of presets.hpp): the seeded synthetic suite
 // (shape families x scan conditions) scored against the true centerlines, a summary against
 // the targets of the quality issue, source invariance, and the real scans of DATA_FOLDER
 // (default ../shared/data; skipped with a message where absent). Prints facts; the exit status
-// is 0 whatever the scores (2 for a wrong command line).
+// is 0 whatever the scores (2 for a wrong command line). --dump writes each synthetic case run
+// as FOLDER/<shape>_<condition>.xyz and its truth as .swc, to rerun it with the CLI and score
+// it with `geoskel eval`.
 
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "configurations.hpp"
+#include "geoskel/write.hpp"
 #include "real_data.hpp"
 #include "score_rows.hpp"
 #include "source_invariance.hpp"
@@ -33,6 +37,7 @@ struct Options {
   bool real_only = false;     // skip the synthetic suite and the source invariance
   std::string only;           // run only the synthetic cases whose "shape / condition" has it
   std::string markdown;
+  std::string dump;  // folder for the synthetic cases' clouds and truths; empty: none
   std::string data = GEOSKEL_SHARED_DATA_DIR;
 };
 
@@ -51,6 +56,8 @@ bool parse(int argc, char** argv, Options& options) {
       options.only = argv[++i];
     } else if (arg == "--markdown" && i + 1 < argc) {
       options.markdown = argv[++i];
+    } else if (arg == "--dump" && i + 1 < argc) {
+      options.dump = argv[++i];
     } else if (!arg.empty() && arg[0] != '-') {
       options.data = arg;
     } else {
@@ -60,9 +67,34 @@ bool parse(int argc, char** argv, Options& options) {
   return true;
 }
 
+/// "tree d4 s1" and "noise 5%" -> "tree_d4_s1_noise_5": a file name without spaces.
+std::string file_stem(const SyntheticCase& c) {
+  std::string stem;
+  for (char ch : c.shape + " " + c.condition) {
+    if (std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '.')
+      stem += ch;
+    else if (!stem.empty() && stem.back() != '_')
+      stem += '_';
+  }
+  while (!stem.empty() && stem.back() == '_') stem.pop_back();
+  return stem;
+}
+
+void dump_case(const SyntheticCase& c, const geoskel::Skeleton& truth, const std::string& folder) {
+  std::string xyz;
+  char line[96];
+  for (const geoskel::Vec3& p : c.cloud.points) {
+    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", p.x, p.y, p.z);
+    xyz += line;
+  }
+  const std::string stem = folder + "/" + file_stem(c);
+  geoskel::write_file_atomically(stem + ".xyz", xyz);
+  geoskel::write_skeleton(truth, stem + ".swc");
+}
+
 /// Every case of the suite under every configuration; progress on stderr.
 std::vector<std::vector<CaseScore>> run_suite(const std::vector<Configuration>& configs, bool quick,
-                                              const std::string& only) {
+                                              const std::string& only, const std::string& dump) {
   std::vector<std::vector<CaseScore>> scores(configs.size());
   const auto shapes = suite_shapes(quick);
   const auto conditions = suite_conditions(quick);
@@ -75,6 +107,7 @@ std::vector<std::vector<CaseScore>> run_suite(const std::vector<Configuration>& 
         continue;
       const SyntheticCase c = make_case(shape, condition, quick, seed);
       const geoskel::Skeleton truth = geoskel::test::to_skeleton(c.truth);
+      if (!dump.empty()) dump_case(c, truth, dump);
       std::fprintf(stderr, "[%zu/%zu] %s / %s:", static_cast<std::size_t>(seed - 1000), total,
                    c.shape.c_str(), c.condition.c_str());
       for (std::size_t k = 0; k < configs.size(); ++k) {
@@ -122,7 +155,7 @@ int main(int argc, char** argv) {
   Options options;
   if (!parse(argc, argv, options)) {
     std::cerr << "usage: quality_benchmark [--quick] [--default-only] [--presets] [--only TEXT] "
-                 "[--real-only] [--markdown FILE] [DATA_FOLDER]\n";
+                 "[--real-only] [--markdown FILE] [--dump FOLDER] [DATA_FOLDER]\n";
     return 2;
   }
   auto configs = configurations();
@@ -135,7 +168,7 @@ int main(int argc, char** argv) {
 
   std::vector<TextTable> tables;
   if (!options.real_only) {
-    const auto scores = run_suite(configs, options.quick, options.only);
+    const auto scores = run_suite(configs, options.quick, options.only, options.dump);
     tables.push_back(summary_table(names, scores));
     tables.push_back(
         source_invariance_table(branching_shapes(options.quick), configs, options.quick));

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <iterator>
+#include <optional>
 #include <string>
 
 #include "detail/union_find.hpp"
@@ -12,6 +14,7 @@
 #include "geoskel/neighborhood_graph.hpp"
 #include "neighborhood/bridge_edges.hpp"
 #include "neighborhood/nearest_neighbor_lists.hpp"
+#include "neighborhood/slice_stack.hpp"
 
 namespace geoskel {
 namespace {
@@ -19,15 +22,28 @@ namespace {
 // The first query asks for this many neighbours beyond the floor; only clouds still
 // disconnected then pay for a query at the cap.
 constexpr int kFirstQueryMargin = 2;
+// A planar scan's band spans this share of the bridge between two planes at each end: a
+// bridge climbs at most its length in the geodesic, about half of it on either side of the
+// level between its ends. The whole length made the bands of thin branches, where the planes
+// lie about a radius apart, span neighbouring branches (tree d4 s1, planar: 0.42 r mean
+// distance; 0.09 at half).
+constexpr double kPlaneStepShare = 0.5;
+
+/// Extra edges between contours, and the ones that set how thick a level's band must be.
+struct ContourBridges {
+  std::vector<detail::Edge> edges;      ///< sorted pairs (i < j), without repeats
+  std::vector<detail::Edge> gap_edges;  ///< those joining contours a geodesic step apart
+  double gap_share = 1.0;               ///< of a gap edge's length, the band's half-width
+};
 
 /// Component counts of the graphs of order first..last, from one set of lists: adding the
 /// neighbours of rank r to a union-find turns the order r-1 graph into the order r graph.
 std::vector<std::size_t> component_counts_by_order(const detail::NearestNeighborLists& lists,
-                                                   const std::vector<detail::Edge>& bridges,
+                                                   const ContourBridges& bridges,
                                                    std::size_t point_count, int last) {
   detail::UnionFind sets(point_count);
   std::size_t components = point_count;
-  for (const auto& [i, j] : bridges) {
+  for (const auto& [i, j] : bridges.edges) {
     if (sets.unite(i, j)) --components;
   }
   std::vector<std::size_t> counts(static_cast<std::size_t>(last) + 1, point_count);
@@ -86,14 +102,17 @@ DefaultInitVector<char> edges_to_cut(const PointCloud& cloud,
   return cut;
 }
 
+/// Per vertex, the largest share of a gap edge's length at it: how far apart in the geodesic
+/// its contour and the next may lie, which the level-set band must span.
 void add_contour_gaps(NeighborhoodGraph& graph, const PointCloud& cloud,
-                      const std::vector<detail::Edge>& bridges) {
-  if (bridges.empty()) return;
+                      const ContourBridges& bridges) {
+  if (bridges.gap_edges.empty()) return;
   graph.contour_gap.assign(cloud.size(), 0.0F);
-  for (const auto& [i, j] : bridges) {
-    const auto length = static_cast<float>(distance(cloud.points[i], cloud.points[j]));
-    graph.contour_gap[i] = std::max(graph.contour_gap[i], length);
-    graph.contour_gap[j] = std::max(graph.contour_gap[j], length);
+  for (const auto& [i, j] : bridges.gap_edges) {
+    const auto gap =
+        static_cast<float>(bridges.gap_share * distance(cloud.points[i], cloud.points[j]));
+    graph.contour_gap[i] = std::max(graph.contour_gap[i], gap);
+    graph.contour_gap[j] = std::max(graph.contour_gap[j], gap);
   }
 }
 
@@ -175,8 +194,7 @@ void sort_and_deduplicate_rows(std::vector<std::uint32_t>& offsets,
 /// scale at one end (max_edge_ratio > 0).
 NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
                                   const detail::NearestNeighborLists& lists,
-                                  const std::vector<detail::Edge>& bridges, int n,
-                                  double max_edge_ratio) {
+                                  const ContourBridges& bridges, int n, double max_edge_ratio) {
   const std::size_t count = cloud.size();
   const auto order = static_cast<std::size_t>(n);
   const DirectedEdges edges = directed_edges(cloud, lists, order, max_edge_ratio);
@@ -202,7 +220,7 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
             .fetch_add(1, std::memory_order_relaxed);
     }
   }
-  for (const auto& [i, j] : bridges) {
+  for (const auto& [i, j] : bridges.edges) {
     ++added[i];
     ++added[j];
   }
@@ -238,7 +256,7 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
       graph.targets[slot] = static_cast<std::uint32_t>(i);
     }
   }
-  for (const auto& [i, j] : bridges) {
+  for (const auto& [i, j] : bridges.edges) {
     graph.targets[added[i]++] = j;
     graph.targets[added[j]++] = i;
   }
@@ -254,6 +272,27 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
   }
   add_contour_gaps(graph, cloud, bridges);
   return graph;
+}
+
+/// The edges between neighbouring contours: across the planes of a planar scan where the cloud
+/// is one, else between the points whose nearest neighbours lie along a line. The latter are
+/// found at the smallest order tried: a contour point is one whose nearest few neighbours lie
+/// along a line, and they do at every order until n reaches the next contour.
+ContourBridges contour_bridges(const PointCloud& cloud, const detail::NearestNeighborLists& lists,
+                               std::size_t smallest_order) {
+  ContourBridges out;
+  if (const std::optional<detail::SliceStack> stack = detail::find_slice_stack(cloud, lists)) {
+    detail::SliceBridges bridges = detail::find_slice_bridges(cloud, lists, *stack);
+    std::merge(bridges.between_planes.begin(), bridges.between_planes.end(),
+               bridges.within_planes.begin(), bridges.within_planes.end(),
+               std::back_inserter(out.edges));
+    out.gap_edges = std::move(bridges.between_planes);
+    out.gap_share = kPlaneStepShare;
+    return out;
+  }
+  out.edges = detail::find_bridge_edges(cloud, lists, smallest_order);
+  out.gap_edges = out.edges;
+  return out;
 }
 
 }  // namespace
@@ -305,11 +344,9 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
   if (lists.row_length < static_cast<std::size_t>(range.first_query)) {
     lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.first_query));
   }
-  // Bridges are found at the smallest order tried: a contour point is one whose nearest few
-  // neighbours lie along a line, and they do at every order until n reaches the next contour.
-  const std::vector<Edge> bridges =
-      bridge_contours ? find_bridge_edges(cloud, lists, static_cast<std::size_t>(range.first))
-                      : std::vector<Edge>{};
+  const ContourBridges bridges =
+      bridge_contours ? contour_bridges(cloud, lists, static_cast<std::size_t>(range.first))
+                      : ContourBridges{};
   lists.index.reset();  // its memory is wanted for the graph now
   if (neighbor_count > 0)
     return symmetric_graph(cloud, lists, bridges, neighbor_count, max_edge_ratio);
