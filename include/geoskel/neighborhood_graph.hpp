@@ -58,6 +58,9 @@ NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor
 /// Mean length of the graph's edges (0 for a graph without edges).
 double mean_edge_length(const NeighborhoodGraph& graph);
 
+/// Mean length of each vertex's edges (0 for an isolated vertex).
+std::vector<float> vertex_mean_edge_length(const NeighborhoodGraph& graph);
+
 /// Mean length of each vertex's edges, or its contour gap where that is larger: the local
 /// sampling distance (0 for an isolated vertex).
 std::vector<float> vertex_spacing(const NeighborhoodGraph& graph);

@@ -376,15 +376,21 @@ NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor
                                                max_neighbor_count, max_edge_ratio, bridge_contours);
 }
 
-std::vector<float> vertex_spacing(const NeighborhoodGraph& graph) {
+std::vector<float> vertex_mean_edge_length(const NeighborhoodGraph& graph) {
   std::vector<float> out(graph.vertex_count(), 0.0F);
   for (std::size_t v = 0; v < out.size(); ++v) {
     double sum = 0.0;
     for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) sum += graph.lengths[e];
     const std::uint32_t degree = graph.offsets[v + 1] - graph.offsets[v];
     out[v] = degree > 0 ? static_cast<float>(sum / degree) : 0.0F;
-    if (!graph.contour_gap.empty()) out[v] = std::max(out[v], graph.contour_gap[v]);
   }
+  return out;
+}
+
+std::vector<float> vertex_spacing(const NeighborhoodGraph& graph) {
+  std::vector<float> out = vertex_mean_edge_length(graph);
+  if (graph.contour_gap.empty()) return out;
+  for (std::size_t v = 0; v < out.size(); ++v) out[v] = std::max(out[v], graph.contour_gap[v]);
   return out;
 }
 
