@@ -310,8 +310,8 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
                 "Axis points are the sections' barycenters (the paper) instead of the centres of "
                 "fitted circles and cylinders");
   cmd->add_flag("--no-contour-bridges", options.no_contour_bridges,
-                "Do not link contours whose points' nearest neighbours all lie along a line "
-                "(planar scans, scan lines) across their gaps");
+                "Do not link the planes of a planar scan (CT contours) to each other, nor "
+                "contours whose points' nearest neighbours all lie along a line (scan lines)");
   cmd->add_flag("--keep-loops", p.keep_loops,
                 "Where branches merge again (a torus, vessels that rejoin), add a loop edge "
                 "instead of cutting the curve open; the summary counts the loops");

@@ -19,10 +19,11 @@ struct NeighborhoodGraph {
   /// so its pages are first touched in parallel.
   DefaultInitVector<std::uint32_t> targets;
   DefaultInitVector<float> lengths;  ///< parallel to targets, cloud units
-  /// Per vertex, the length of its longest bridge between contours (see bridge_contours in
-  /// build_neighborhood_graph), 0 where it has none: the spacing of the contours there, which
-  /// its mean edge length (mostly along its own contour) underestimates. Empty when no vertex
-  /// has a bridge.
+  /// Per vertex, how far apart its contour and the next lie (see bridge_contours in
+  /// build_neighborhood_graph): the length of its longest bridge, or half of its longest
+  /// bridge between the planes of a planar scan; 0 where it has none. Its mean edge length
+  /// (mostly along its own contour) underestimates that spacing. Empty when no vertex has a
+  /// bridge.
   std::vector<float> contour_gap;
 
   std::size_t vertex_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
@@ -42,8 +43,11 @@ struct NeighborhoodGraph {
 /// point's neighbours are far, the surface point's are near), the short-cut that would carry a
 /// geodesic across the shape. 0 keeps the paper's graph.
 ///
-/// With bridge_contours, a point whose min_neighbor_count nearest neighbours (or
-/// neighbor_count, when given) all lie within 20 degrees of one line also gets an edge to the
+/// With bridge_contours, a cloud that is a stack of parallel planes (a planar scan: CT or MRI
+/// contours) gets an edge from every point to its nearest point on each neighbouring plane,
+/// and across its own plane where its contour is the last on one side (find_slice_stack,
+/// find_slice_bridges). In any other cloud, a point whose min_neighbor_count nearest neighbours
+/// (or neighbor_count, when given) all lie within 20 degrees of one line gets an edge to the
 /// nearest point across that line on each side, among its 48 nearest: on a planar scan (CT
 /// contours) or along LiDAR scan lines the nearest points are all on the point's own contour,
 /// and without these edges the graph links contours at a few places only, so that the

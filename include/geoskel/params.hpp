@@ -76,9 +76,11 @@ struct Params {
   /// left out (see build_neighborhood_graph): stray points lose their links to the surface.
   /// 0 keeps the paper's graph.
   double max_edge_ratio = 3.0;
-  /// Link contours: a point whose nearest neighbours all lie along one line (planar scans, scan
-  /// lines) gets an edge to the nearest point across that line on each side (see
-  /// build_neighborhood_graph). false keeps the paper's graph.
+  /// Link contours: in a planar scan (a stack of parallel planes, found from the cloud) every
+  /// point gets an edge to its nearest point on each neighbouring plane; elsewhere a point whose
+  /// nearest neighbours all lie along one line (scan lines) gets an edge to the nearest point
+  /// across that line on each side (see build_neighborhood_graph). false keeps the paper's
+  /// graph.
   bool bridge_contours = true;
   /// k in the paper: number of level sets per component. 0 applies the paper's rule,
   /// d_max divided by the mean edge length of the neighborhood graph.

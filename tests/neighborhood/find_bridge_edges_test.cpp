@@ -9,6 +9,7 @@
 #include "neighborhood/bridge_edges.hpp"
 #include "support/centerline_metrics.hpp"
 #include "support/synthetic_shapes.hpp"
+#include "two_planar_tubes.hpp"
 
 namespace geoskel {
 namespace {
@@ -68,19 +69,7 @@ std::size_t bridges_between(const PointCloud& cloud, double split_x) {
 }
 
 TEST(FindBridgeEdges, NoneFromTheLastContourOfATubeToTheTubeBesideIt) {
-  // Two planar-scanned open tubes of radius 1 with a gap of 0.6 between them, one half as long:
-  // beyond its last contour the short one has nothing of its own, and the nearest points
-  // there are on the long one, a slice up and across the gap.
-  test::SampleOptions options;
-  options.point_count = 8000;
-  options.cap_tips = false;
-  options.slice_spacing = test::planar_scan_spacing(test::cylinder(4.0, 1.0), options, 10.0);
-  PointCloud cloud = test::sample_tube_surface(test::cylinder(4.0, 1.0), options);
-  options.point_count = 16000;
-  options.seed = 2;
-  for (Vec3 p : test::sample_tube_surface(test::cylinder(8.0, 1.0), options).points)
-    cloud.points.push_back({p.x + 2.6, p.y, p.z});
-  EXPECT_EQ(bridges_between(cloud, 1.3), 0u);
+  EXPECT_EQ(bridges_between(test::two_planar_tubes_side_by_side(), 1.3), 0u);
 }
 
 TEST(FindBridgeEdges, NoneOnAnEvenSurfaceSample) {

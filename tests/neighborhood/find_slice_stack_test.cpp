@@ -10,6 +10,7 @@
 #include "neighborhood/slice_stack.hpp"
 #include "support/centerline_metrics.hpp"
 #include "support/synthetic_shapes.hpp"
+#include "two_planar_tubes.hpp"
 
 namespace geoskel {
 namespace {
@@ -120,17 +121,7 @@ TEST(FindSliceBridges, JoinEachContourOfATubeCutAcrossToTheNext) {
 }
 
 TEST(FindSliceBridges, NoneFromTheLastContourOfATubeToTheTubeBesideIt) {
-  // Two planar-scanned open tubes of radius 1 with a gap of 0.6 between them, one half as
-  // long: past its last contour the nearest points are on the long one, a plane up and across.
-  test::SampleOptions options;
-  options.point_count = 8000;
-  options.cap_tips = false;
-  options.slice_spacing = test::planar_scan_spacing(test::cylinder(4.0, 1.0), options, 10.0);
-  PointCloud cloud = test::sample_tube_surface(test::cylinder(4.0, 1.0), options);
-  options.point_count = 16000;
-  options.seed = 2;
-  for (Vec3 p : test::sample_tube_surface(test::cylinder(8.0, 1.0), options).points)
-    cloud.points.push_back({p.x + 2.6, p.y, p.z});
+  const PointCloud cloud = test::two_planar_tubes_side_by_side();
   const detail::SliceBridges bridges = bridges_of(cloud);
   EXPECT_FALSE(bridges.between_planes.empty());
   EXPECT_EQ(bridges_across(bridges.between_planes, cloud, 1.3), 0u);
