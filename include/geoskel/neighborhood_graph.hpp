@@ -25,6 +25,9 @@ struct NeighborhoodGraph {
   /// (mostly along its own contour) underestimates that spacing. Empty when no vertex has a
   /// bridge.
   std::vector<float> contour_gap;
+  /// The number of parallel planes the cloud lies on when it was recognised as a planar scan
+  /// (see bridge_contours in build_neighborhood_graph); 0 otherwise.
+  std::size_t plane_count = 0;
 
   std::size_t vertex_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t edge_count() const { return targets.size() / 2; }

@@ -34,6 +34,7 @@ struct ContourBridges {
   std::vector<detail::Edge> edges;      ///< sorted pairs (i < j), without repeats
   std::vector<detail::Edge> gap_edges;  ///< those joining contours a geodesic step apart
   double gap_share = 1.0;               ///< of a gap edge's length, the band's half-width
+  std::size_t plane_count = 0;          ///< the planes of a planar scan; 0: not one
 };
 
 /// Component counts of the graphs of order first..last, from one set of lists: adding the
@@ -271,6 +272,7 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
     }
   }
   add_contour_gaps(graph, cloud, bridges);
+  graph.plane_count = bridges.plane_count;
   return graph;
 }
 
@@ -288,6 +290,7 @@ ContourBridges contour_bridges(const PointCloud& cloud, const detail::NearestNei
                std::back_inserter(out.edges));
     out.gap_edges = std::move(bridges.between_planes);
     out.gap_share = kPlaneStepShare;
+    out.plane_count = stack->slice_count();
     return out;
   }
   out.edges = detail::find_bridge_edges(cloud, lists, smallest_order);

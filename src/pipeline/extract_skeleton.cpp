@@ -236,9 +236,10 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
                            Result& result) {
   const auto largest = static_cast<std::uint32_t>(
       std::max_element(components.size.begin(), components.size.end()) - components.size.begin());
-  // Without the contour gaps: they vary with how obliquely a planar scan's planes cut the
-  // surface, not with the sampling.
-  const std::vector<float> scale = vertex_mean_edge_length(graph);
+  // A planar scan's contour gaps vary with how obliquely its planes cut the surface, not with
+  // its sampling: there a vertex is measured by its edges alone.
+  const bool planar = graph.plane_count > 0;
+  const std::vector<float> scale = planar ? vertex_mean_edge_length(graph) : vertex_spacing(graph);
   const std::vector<double> spacing = component_spacing(scale, components);
   std::vector<bool> tiny(components.count(), false);
   bool any = false;
@@ -253,17 +254,14 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
     }
   }
   // A stray clump can also hang on to the surface by an edge or two: its points are sampled
-  // as sparsely as a stray component's, and are left out (as outliers) the same way. Not a
-  // bridged contour point: its edges to the next contours are as long as the contours lie
-  // apart, and at 1M points that rule took 2 % of a CT stack of a tree for strays.
+  // as sparsely as a stray component's, and are left out (as outliers) the same way. Not in a
+  // planar scan: a point's edges to the next planes are as long as the planes lie apart along
+  // the surface, and at 1M points that rule took 2 % of a CT stack of a tree for strays.
   std::vector<float> sorted = scale;
   const double typical = detail::upper_median_in_place(sorted);
-  auto bridged = [&graph](std::size_t k) {
-    return !graph.contour_gap.empty() && graph.contour_gap[k] > 0.0F;
-  };
   std::vector<std::uint32_t> kept;
   for (std::size_t k = 0; k < order.size(); ++k) {
-    const bool sparse_point = scale[k] > kSparseComponentRatio * typical && !bridged(k);
+    const bool sparse_point = !planar && scale[k] > kSparseComponentRatio * typical;
     if (sparse_point && !tiny[components.label[k]]) {
       ++result.outlier_count;
       any = true;
