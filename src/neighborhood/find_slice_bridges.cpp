@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <unordered_map>
 
 #include "detail/point_kd_tree.hpp"
 #include "geoskel/geodesic_field.hpp"
@@ -17,10 +18,13 @@ namespace {
 constexpr double kMaxPlaneStep = 2.5;
 // No bridge is longer than this many plane spacings, however the planes are cut.
 constexpr double kMaxBridgeSpacings = 8.0;
-// A bridge i -> j is left out when j sees a point k of i's plane nearer than this share of the
-// bridge, unless k is that near i too: j's own contour continues on i's plane elsewhere, so i's
-// tube ends at its plane (or runs along it) and j is on another part of the shape.
+// A bridge i -> j is kept when the nearest point k of i's plane to j lies within this share of
+// the bridge from i (on a tube crossing the planes, nearly always), or on i's contour: within
+// kOwnContourDetour bridge lengths of i over the edges to the kContourOrder nearest points of
+// the same plane.
 constexpr double kReachBackShare = 0.5;
+constexpr double kOwnContourDetour = 2.0;
+constexpr std::size_t kContourOrder = 10;
 // The last contour's bridge across its own plane may be this many times as long as its bridge
 // to the other side, and leaves at more than 45 degrees from the contour (cos^2 below 1/2).
 constexpr double kFarSideRatio = 2.0;
@@ -71,17 +75,69 @@ std::vector<std::unique_ptr<PlaneIndex>> index_planes(const PointCloud& cloud,
   return planes;
 }
 
-/// i's bridge to plane `to` from its own plane `from`, or kNoVertex.
-std::uint32_t bridge_of(std::uint32_t i, const PointCloud& cloud, const PlaneIndex& from,
-                        const PlaneIndex& to, double max_length) {
+/// Scratch space of one thread's searches along a plane.
+struct PlaneSearch {
+  std::vector<std::pair<float, std::uint32_t>> open;  // (estimate, vertex), a min-heap
+  std::unordered_map<std::uint32_t, float> reached;   // vertex -> distance so far
+};
+
+/// Whether `target` lies within graph distance `bound` of `start` over the edges to the
+/// kContourOrder nearest points of the same plane: on start's contour, not much farther along
+/// it than the bound. An A* search towards the target (the straight distance to it is a lower
+/// bound of any path), so a patch of a grazing plane costs about the straight path, not the
+/// whole disc of the bound around the start.
+bool along_own_plane(std::uint32_t start, std::uint32_t target, double bound,
+                     const PointCloud& cloud, const NearestNeighborLists& lists,
+                     const SliceStack& stack, PlaneSearch& search) {
+  const std::size_t order = std::min(lists.row_length, kContourOrder);
+  const Vec3& goal = cloud.points[target];
+  const std::uint32_t plane = stack.slice_of[start];
+  auto estimate = [&](std::uint32_t v, float so_far) {
+    return so_far + static_cast<float>(distance(cloud.points[v], goal));
+  };
+  auto later = [](const auto& a, const auto& b) { return a.first > b.first; };
+  search.open.assign(1, {estimate(start, 0.0F), start});
+  search.reached.clear();
+  search.reached[start] = 0.0F;
+  while (!search.open.empty()) {
+    std::pop_heap(search.open.begin(), search.open.end(), later);
+    const auto [f, v] = search.open.back();
+    search.open.pop_back();
+    if (v == target) return true;
+    const float so_far = search.reached[v];
+    if (f > estimate(v, so_far)) continue;  // a stale entry: v was reached shorter since
+    for (std::size_t r = 0; r < order; ++r) {
+      const std::uint32_t w = lists.indices[v * lists.row_length + r];
+      if (stack.slice_of[w] != plane) continue;
+      const float through = so_far + static_cast<float>(distance(cloud.points[v], cloud.points[w]));
+      const float guess = estimate(w, through);
+      if (guess > bound) continue;
+      const auto [seen, fresh] = search.reached.try_emplace(w, through);
+      if (!fresh && seen->second <= through) continue;
+      seen->second = through;
+      search.open.emplace_back(guess, w);
+      std::push_heap(search.open.begin(), search.open.end(), later);
+    }
+  }
+  return false;
+}
+
+/// i's bridge to plane `to` from its own plane `from`, or kNoVertex. The nearest point j there
+/// is kept if it looks back to i's contour: its own nearest point k on i's plane is near i, or
+/// on i's contour not much farther along it than the bridge is long. Otherwise j's contour
+/// continues on i's plane as another contour: j is on another tube (a twig beside i's, or the
+/// branch that i's tube ends against).
+std::uint32_t bridge_of(std::uint32_t i, const PointCloud& cloud, const NearestNeighborLists& lists,
+                        const SliceStack& stack, const PlaneIndex& from, const PlaneIndex& to,
+                        double max_length, PlaneSearch& search) {
   const Vec3& start = cloud.points[i];
   const std::uint32_t j = to.nearest(start);
   const double length = distance(start, cloud.points[j]);
   if (length > max_length) return kNoVertex;
   const std::uint32_t k = from.nearest(cloud.points[j]);
-  const bool j_sees_nearer = distance(cloud.points[j], cloud.points[k]) < kReachBackShare * length;
-  const bool k_is_near_start = distance(start, cloud.points[k]) <= kReachBackShare * length;
-  return j_sees_nearer && !k_is_near_start ? kNoVertex : j;
+  if (distance(start, cloud.points[k]) <= kReachBackShare * length) return j;
+  return along_own_plane(i, k, kOwnContourDetour * length, cloud, lists, stack, search) ? j
+                                                                                        : kNoVertex;
 }
 
 /// The nearest point of i's own plane across i's contour (offset more than 45 degrees from the
@@ -146,7 +202,8 @@ SliceBridges find_slice_bridges(const PointCloud& cloud, const NearestNeighborLi
 #pragma omp parallel
   {
     std::vector<std::pair<std::uint32_t, float>> found;
-#pragma omp for schedule(static)
+    PlaneSearch search;
+#pragma omp for schedule(dynamic, 256)
     for (std::int64_t s = 0; s < signed_count; ++s) {
       const auto m = static_cast<std::size_t>(s);
       const std::uint32_t i = stack.members[m];
@@ -154,9 +211,11 @@ SliceBridges find_slice_bridges(const PointCloud& cloud, const NearestNeighborLi
       std::uint32_t& below = far_end[2 * m];
       std::uint32_t& above = far_end[2 * m + 1];
       if (own > 0 && stack.heights[own] - stack.heights[own - 1] <= max_step)
-        below = bridge_of(i, cloud, *planes[own], *planes[own - 1], max_length);
+        below =
+            bridge_of(i, cloud, lists, stack, *planes[own], *planes[own - 1], max_length, search);
       if (own + 1 < slices && stack.heights[own + 1] - stack.heights[own] <= max_step)
-        above = bridge_of(i, cloud, *planes[own], *planes[own + 1], max_length);
+        above =
+            bridge_of(i, cloud, lists, stack, *planes[own], *planes[own + 1], max_length, search);
       drop_far_side(cloud.points[i], cloud, below, above);
       if ((below == kNoVertex) == (above == kNoVertex)) continue;
       const std::uint32_t other = below == kNoVertex ? above : below;
