@@ -60,6 +60,23 @@ TEST(FindSliceStack, FindsTiltedPlanes) {
   EXPECT_GT(std::abs(dot(stack->normal, axis)), 1.0 - 1e-6);
 }
 
+TEST(FindSliceStack, StrayPointsBetweenThePlanesDoNotHideThem) {
+  test::SampleOptions options;
+  options.point_count = 20000;
+  options.outlier_fraction = 0.01;
+  const test::Centerline truth = test::cylinder(10.0, 1.0);
+  options.slice_spacing = test::planar_scan_spacing(truth, options, 10.0);
+  const PointCloud cloud = test::sample_tube_surface(truth, options);
+  const auto stack = stack_of(cloud);
+  ASSERT_TRUE(stack.has_value());
+  EXPECT_NEAR(stack->normal.z, 1.0, 1e-6);
+  EXPECT_NEAR(stack->spacing, options.slice_spacing, 1e-6 * options.slice_spacing);
+  std::size_t strays = 0;
+  for (std::uint32_t s : stack->slice_of) strays += s == detail::kNoSlice ? 1 : 0;
+  EXPECT_GT(strays, 150u);  // most of the 200 outliers lie off every plane
+  EXPECT_LE(strays, 200u);
+}
+
 TEST(FindSliceStack, NoneOnAnEvenSurfaceSample) {
   test::SampleOptions options;
   options.point_count = 20000;
