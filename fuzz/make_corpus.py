@@ -108,6 +108,12 @@ def y_shape(n):
     return stem + branch + other
 
 
+def planar_stack(planes=17, per_plane=60, spacing=0.5):
+    """A tube cut across by parallel planes, as CT contours: rings 0.1 apart on planes 0.5 apart."""
+    return [(math.cos(2 * math.pi * i / per_plane), math.sin(2 * math.pi * i / per_plane), k * spacing)
+            for k in range(planes) for i in range(per_plane)]
+
+
 def main():
     put("fuzz_read_ply", "ascii.ply", ply("ascii"))
     put("fuzz_read_ply", "binary_le.ply", ply("binary_little_endian", "<"))
@@ -162,6 +168,7 @@ def main():
     put("fuzz_extract_skeleton", "y_paper_rule", extract_seed([5, 7, 0, 255, 1, 60, 0b10110, 0, 0, 0, 200, 2], y_shape(400)))
     put("fuzz_extract_skeleton", "two_tubes_lowest_z",
         extract_seed([9, 20, 10, 240, 2, 90, 0b0101, 64, 64, 128, 0, 9], tube(150) + tube(150, 4.0, (30, 0, 0))))
+    put("fuzz_extract_skeleton", "planar_stack", extract_seed(defaults, planar_stack()))
 
 
 if __name__ == "__main__":

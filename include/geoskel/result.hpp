@@ -52,6 +52,9 @@ struct Result {
   std::uint32_t outlier_count = 0;
   std::uint32_t dropped_component_points = 0;
   std::uint32_t dropped_component_count = 0;
+  /// The planes of a planar scan (CT contours) recognised in the cloud, whose contours were
+  /// then bridged plane to plane (Params::bridge_contours); 0 when it is not one.
+  std::uint32_t plane_count = 0;
   /// How well the skeleton's tubes fit every input point (outliers and left-out points
   /// included); meaningful only when has_fit (Params::compute_fit).
   FitScore fit;

@@ -80,7 +80,9 @@ TEST(FindSliceStack, StrayPointsBetweenThePlanesDoNotHideThem) {
 TEST(FindSliceStack, NoneOnAnEvenSurfaceSample) {
   test::SampleOptions options;
   options.point_count = 20000;
-  EXPECT_FALSE(stack_of(test::sample_tube_surface(test::random_tree({}), options)).has_value());
+  const PointCloud tree = test::sample_tube_surface(test::random_tree({}), options);
+  EXPECT_FALSE(stack_of(tree).has_value());
+  EXPECT_EQ(build_neighborhood_graph(tree, 0, 10, 24, 3.0, true).plane_count, 0u);
   EXPECT_FALSE(stack_of(test::sample_tube_surface(test::cylinder(10.0, 1.0), options)));
 }
 
@@ -198,6 +200,9 @@ TEST(FindSliceBridges, SameForOneAndTwoThreads) {
   EXPECT_FALSE(a.contour_gap.empty());
   const Result r1 = extract_skeleton(cloud, one);
   const Result r2 = extract_skeleton(cloud, two);
+  EXPECT_EQ(r1.plane_count, a.plane_count);
+  EXPECT_GT(r1.plane_count, 10u);
+  EXPECT_EQ(r2.plane_count, r1.plane_count);
   ASSERT_EQ(r1.skeleton.nodes.size(), r2.skeleton.nodes.size());
   for (std::size_t k = 0; k < r1.skeleton.nodes.size(); ++k) {
     EXPECT_EQ(r1.skeleton.nodes[k].position.x, r2.skeleton.nodes[k].position.x);
