@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -32,9 +33,13 @@ class ExtractCommand : public geoskel::test::CliTest {
     }
   }
 
-  std::string cylinder_xyz(std::size_t points) const {
+  std::string cylinder_xyz(std::size_t points, bool planar = false) const {
     geoskel::test::SampleOptions options;
     options.point_count = points;
+    if (planar) {
+      options.slice_spacing =
+          geoskel::test::planar_scan_spacing(geoskel::test::cylinder(8.0, 1.0), options, 10.0);
+    }
     const geoskel::PointCloud cloud =
         geoskel::test::sample_tube_surface(geoskel::test::cylinder(8.0, 1.0), options);
     std::ostringstream out;
@@ -189,6 +194,18 @@ TEST_F(ExtractCommand, SeparateCloudsAreReported) {
     }
   }
   EXPECT_EQ(roots, 2);
+}
+
+TEST_F(ExtractCommand, APlanarScanIsReportedWithItsPlanes) {
+  write("slices.xyz", cylinder_xyz(6000, true));
+  EXPECT_EQ(run("extract " + path("slices.xyz") + " -o " + path("out.json")), 0) << stderr_;
+  EXPECT_NE(stderr_.find("a planar scan of "), std::string::npos) << stderr_;
+  std::ifstream json(path("out.json"));
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"planes\":"), std::string::npos);
+  write("tube.xyz", cylinder_xyz(6000));
+  EXPECT_EQ(run("extract " + path("tube.xyz") + " -o " + path("even.json")), 0) << stderr_;
+  EXPECT_EQ(stderr_.find("planar scan"), std::string::npos) << stderr_;
 }
 
 }  // namespace
