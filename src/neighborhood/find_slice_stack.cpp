@@ -34,30 +34,22 @@ constexpr double kMinAnisotropy = 2.0;
 // Below this many points there is no stack worth finding.
 constexpr std::size_t kMinPoints = 3 * kMinPlanePoints;
 
-struct NearestDirections {
-  std::vector<Vec3> unit;        // per point, towards its nearest neighbour; zero for duplicates
-  std::vector<double> distance;  // per point, to its nearest neighbour
-};
-
-NearestDirections nearest_directions(const PointCloud& cloud, const NearestNeighborLists& lists) {
-  NearestDirections out;
-  out.unit.resize(cloud.size());
-  out.distance.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Vec3 d = cloud.points[lists.indices[i * lists.row_length]] - cloud.points[i];
-    const double length = norm(d);
-    out.distance[i] = length;
-    out.unit[i] = length > 0.0 ? d * (1.0 / length) : Vec3{0, 0, 0};
-  }
-  return out;
+/// The unit direction from point i to its nearest neighbour; zero for a duplicate. Computed
+/// where needed, not stored: three passes over the lists cost less than 32 bytes a point.
+Vec3 nearest_direction(const PointCloud& cloud, const NearestNeighborLists& lists, std::size_t i) {
+  const Vec3 d = cloud.points[lists.indices[i * lists.row_length]] - cloud.points[i];
+  const double length = norm(d);
+  return length > 0.0 ? d * (1.0 / length) : Vec3{0, 0, 0};
 }
 
-/// The direction least spanned by the unit vectors whose |cosine| to `previous` is below
-/// `cosine_limit` (all of them for a limit above 1): the smallest eigenvector of their scatter.
-Vec3 least_spanned_direction(const std::vector<Vec3>& units, const Vec3& previous,
-                             double cosine_limit) {
+/// The direction least spanned by the nearest-neighbour directions whose |cosine| to
+/// `previous` is below `cosine_limit` (all of them for a limit above 1): the smallest
+/// eigenvector of their scatter.
+Vec3 least_spanned_direction(const PointCloud& cloud, const NearestNeighborLists& lists,
+                             const Vec3& previous, double cosine_limit) {
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Vec3& u : units) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Vec3 u = nearest_direction(cloud, lists, i);
     if (std::abs(dot(u, previous)) >= cosine_limit) continue;
     const Eigen::Vector3d e(u.x, u.y, u.z);
     scatter += e * e.transpose();
@@ -71,12 +63,24 @@ Vec3 least_spanned_direction(const std::vector<Vec3>& units, const Vec3& previou
   return Vec3{sign * n(0), sign * n(1), sign * n(2)};
 }
 
-std::size_t count_in_plane(const std::vector<Vec3>& units, const Vec3& normal) {
+std::size_t count_in_plane(const PointCloud& cloud, const NearestNeighborLists& lists,
+                           const Vec3& normal) {
   std::size_t count = 0;
-  for (const Vec3& u : units) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Vec3 u = nearest_direction(cloud, lists, i);
     if (dot(u, u) > 0.0 && std::abs(dot(u, normal)) < kInPlaneCosine) ++count;
   }
   return count;
+}
+
+/// The median distance to the nearest neighbour: the spacing along a contour.
+double median_nearest_distance(const PointCloud& cloud, const NearestNeighborLists& lists) {
+  std::vector<float> distances(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    distances[i] = static_cast<float>(
+        distance(cloud.points[lists.indices[i * lists.row_length]], cloud.points[i]));
+  }
+  return median_in_place(distances);
 }
 
 /// The planes as runs of the points sorted by height: a new run starts where the height jumps
@@ -127,16 +131,14 @@ std::optional<SliceStack> find_slice_stack(const PointCloud& cloud,
                                            const NearestNeighborLists& lists) {
   const std::size_t count = cloud.size();
   if (count < kMinPoints || lists.row_length == 0) return std::nullopt;
-  const NearestDirections nearest = nearest_directions(cloud, lists);
   // Once from every direction, then again from those already near the plane, so that the few
   // points whose nearest neighbour lies across (strays, a plane's last points) do not tilt it.
-  Vec3 normal = least_spanned_direction(nearest.unit, Vec3{0, 0, 0}, 2.0);
-  normal = least_spanned_direction(nearest.unit, normal, 10.0 * kInPlaneCosine);
-  if (static_cast<double>(count_in_plane(nearest.unit, normal)) <
+  Vec3 normal = least_spanned_direction(cloud, lists, Vec3{0, 0, 0}, 2.0);
+  normal = least_spanned_direction(cloud, lists, normal, 10.0 * kInPlaneCosine);
+  if (static_cast<double>(count_in_plane(cloud, lists, normal)) <
       kInPlaneShare * static_cast<double>(count))
     return std::nullopt;
-  std::vector<double> distances = nearest.distance;
-  const double in_plane_spacing = median_in_place(distances);
+  const double in_plane_spacing = median_nearest_distance(cloud, lists);
   if (!(in_plane_spacing > 0.0)) return std::nullopt;
   SliceStack stack = group_into_planes(cloud, normal, kPlaneThickness * in_plane_spacing);
   if (stack.slice_count() < kMinPlanes ||

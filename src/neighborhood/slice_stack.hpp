@@ -47,10 +47,14 @@ struct SliceBridges {
 };
 
 /// For every point of the stack, an edge to its nearest point on each neighbouring plane
-/// (planes at most 2.5 spacings apart), unless that point sees a point of this plane much
-/// nearer than the edge that is not near its start: the far end then lies on another part
-/// of the shape (the start's tube ends at this plane, or runs along it). Sorted pairs (i < j),
-/// sorted and without repeats, the same whatever the thread count.
+/// (planes at most 2.5 spacings apart), kept where that point looks back to the start's
+/// contour (its nearest point on the start's plane lies near the start, or along the plane
+/// within two edge lengths of it) and the edge is at most twice the start's other one; else
+/// the far end lies on another part of the shape (a twig beside the start's, a branch its tube
+/// ends against). A point left with a bridge on one side only also gets one across its own
+/// plane (see SliceBridges). `lists` gives the in-plane edges of that look-back and the
+/// contours' directions. Sorted pairs (i < j), sorted and without repeats, the same whatever
+/// the thread count.
 SliceBridges find_slice_bridges(const PointCloud& cloud, const NearestNeighborLists& lists,
                                 const SliceStack& stack);
 
