@@ -31,16 +31,27 @@ std::optional<detail::SliceStack> stack_of(const PointCloud& cloud) {
   return detail::find_slice_stack(cloud, detail::find_nearest_neighbors(cloud, 12));
 }
 
-TEST(FindSliceStack, FindsThePlanesOfAPlanarScanWithTheirSpacing) {
+/// cylinder(10, 1) scanned on planes normal to z, with the spacing of its planes.
+struct ScannedCylinder {
+  PointCloud cloud;
+  double spacing = 0.0;
+};
+
+ScannedCylinder scanned_cylinder(double outlier_fraction = 0.0) {
   test::SampleOptions options;
   options.point_count = 20000;
+  options.outlier_fraction = outlier_fraction;
   const test::Centerline truth = test::cylinder(10.0, 1.0);
   options.slice_spacing = test::planar_scan_spacing(truth, options, 10.0);
-  const PointCloud cloud = test::sample_tube_surface(truth, options);
+  return {test::sample_tube_surface(truth, options), options.slice_spacing};
+}
+
+TEST(FindSliceStack, FindsThePlanesOfAPlanarScanWithTheirSpacing) {
+  const auto [cloud, spacing] = scanned_cylinder();
   const auto stack = stack_of(cloud);
   ASSERT_TRUE(stack.has_value());
   EXPECT_NEAR(stack->normal.z, 1.0, 1e-9);
-  EXPECT_NEAR(stack->spacing, options.slice_spacing, 1e-6 * options.slice_spacing);
+  EXPECT_NEAR(stack->spacing, spacing, 1e-6 * spacing);
   EXPECT_GT(stack->spacing, 10.0 * stack->in_plane_spacing);
   EXPECT_EQ(stack->members.size(), cloud.size());
   ASSERT_EQ(stack->offsets.size(), stack->slice_count() + 1);
@@ -61,16 +72,11 @@ TEST(FindSliceStack, FindsTiltedPlanes) {
 }
 
 TEST(FindSliceStack, StrayPointsBetweenThePlanesDoNotHideThem) {
-  test::SampleOptions options;
-  options.point_count = 20000;
-  options.outlier_fraction = 0.01;
-  const test::Centerline truth = test::cylinder(10.0, 1.0);
-  options.slice_spacing = test::planar_scan_spacing(truth, options, 10.0);
-  const PointCloud cloud = test::sample_tube_surface(truth, options);
+  const auto [cloud, spacing] = scanned_cylinder(0.01);
   const auto stack = stack_of(cloud);
   ASSERT_TRUE(stack.has_value());
   EXPECT_NEAR(stack->normal.z, 1.0, 1e-6);
-  EXPECT_NEAR(stack->spacing, options.slice_spacing, 1e-6 * options.slice_spacing);
+  EXPECT_NEAR(stack->spacing, spacing, 1e-6 * spacing);
   std::size_t strays = 0;
   for (std::uint32_t s : stack->slice_of) strays += s == detail::kNoSlice ? 1 : 0;
   EXPECT_GT(strays, 150u);  // most of the 200 outliers lie off every plane
