@@ -179,13 +179,6 @@ void drop_far_side(const Vec3& start, const PointCloud& cloud, std::uint32_t& be
   if (to_above > kFarSideRatio * to_below) above = kNoVertex;
 }
 
-Vec3 contour_direction(std::uint32_t i, const PointCloud& cloud,
-                       const NearestNeighborLists& lists) {
-  const Vec3 d = cloud.points[lists.indices[i * lists.row_length]] - cloud.points[i];
-  const double length = norm(d);
-  return length > 0.0 ? d * (1.0 / length) : d;
-}
-
 }  // namespace
 
 SliceBridges find_slice_bridges(const PointCloud& cloud, const NearestNeighborLists& lists,
@@ -221,7 +214,7 @@ SliceBridges find_slice_bridges(const PointCloud& cloud, const NearestNeighborLi
       const std::uint32_t other = below == kNoVertex ? above : below;
       const double reach = kFarSideRatio * distance(cloud.points[i], cloud.points[other]);
       (below == kNoVertex ? below : above) = across_own_plane(
-          i, cloud, *planes[own], contour_direction(i, cloud, lists), reach, found);
+          i, cloud, *planes[own], direction_to_nearest(cloud, lists, i), reach, found);
     }
   }
   SliceBridges bridges;

@@ -34,22 +34,15 @@ constexpr double kMinAnisotropy = 2.0;
 // Below this many points there is no stack worth finding.
 constexpr std::size_t kMinPoints = 3 * kMinPlanePoints;
 
-/// The unit direction from point i to its nearest neighbour; zero for a duplicate. Computed
-/// where needed, not stored: three passes over the lists cost less than 32 bytes a point.
-Vec3 nearest_direction(const PointCloud& cloud, const NearestNeighborLists& lists, std::size_t i) {
-  const Vec3 d = cloud.points[lists.indices[i * lists.row_length]] - cloud.points[i];
-  const double length = norm(d);
-  return length > 0.0 ? d * (1.0 / length) : Vec3{0, 0, 0};
-}
-
 /// The direction least spanned by the nearest-neighbour directions whose |cosine| to
 /// `previous` is below `cosine_limit` (all of them for a limit above 1): the smallest
-/// eigenvector of their scatter.
+/// eigenvector of their scatter. The directions are computed in each pass, not stored: a few
+/// passes over the lists cost less than 24 bytes a point.
 Vec3 least_spanned_direction(const PointCloud& cloud, const NearestNeighborLists& lists,
                              const Vec3& previous, double cosine_limit) {
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Vec3 u = nearest_direction(cloud, lists, i);
+    const Vec3 u = direction_to_nearest(cloud, lists, i);
     if (std::abs(dot(u, previous)) >= cosine_limit) continue;
     const Eigen::Vector3d e(u.x, u.y, u.z);
     scatter += e * e.transpose();
@@ -67,7 +60,7 @@ std::size_t count_in_plane(const PointCloud& cloud, const NearestNeighborLists& 
                            const Vec3& normal) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Vec3 u = nearest_direction(cloud, lists, i);
+    const Vec3 u = direction_to_nearest(cloud, lists, i);
     if (dot(u, u) > 0.0 && std::abs(dot(u, normal)) < kInPlaneCosine) ++count;
   }
   return count;

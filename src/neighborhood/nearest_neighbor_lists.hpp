@@ -27,6 +27,15 @@ struct NearestNeighborLists {
   std::shared_ptr<const MortonOctree> index;
 };
 
+/// The unit vector from point i towards its nearest neighbour in `lists` (row length at least
+/// 1); zero where that neighbour is a duplicate of it.
+inline Vec3 direction_to_nearest(const PointCloud& cloud, const NearestNeighborLists& lists,
+                                 std::size_t i) {
+  const Vec3 d = cloud.points[lists.indices[i * lists.row_length]] - cloud.points[i];
+  const double length = norm(d);
+  return length > 0.0 ? d * (1.0 / length) : Vec3{0, 0, 0};
+}
+
 /// The k nearest others of every point, nearest first, ties in distance to the smaller
 /// index; rows padded with the point itself only when k >= size.
 NearestNeighborLists find_nearest_neighbors(const PointCloud& cloud, std::size_t k);
