@@ -38,8 +38,13 @@ constexpr std::size_t kMinPoints = 3 * kMinPlanePoints;
 /// `previous` is below `cosine_limit` (all of them for a limit above 1): the smallest
 /// eigenvector of their scatter. The directions are computed in each pass, not stored: a few
 /// passes over the lists cost less than 24 bytes a point.
-Vec3 least_spanned_direction(const PointCloud& cloud, const NearestNeighborLists& lists,
-                             const Vec3& previous, double cosine_limit) {
+struct LeastSpanned {
+  Vec3 direction;
+  double spread = 0.0;  ///< the sum of the squared cosines to it: the smallest eigenvalue
+};
+
+LeastSpanned least_spanned_direction(const PointCloud& cloud, const NearestNeighborLists& lists,
+                                     const Vec3& previous, double cosine_limit) {
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Vec3 u = direction_to_nearest(cloud, lists, i);
@@ -53,7 +58,18 @@ Vec3 least_spanned_direction(const PointCloud& cloud, const NearestNeighborLists
   Eigen::Index largest = 0;
   n.cwiseAbs().maxCoeff(&largest);
   const double sign = n(largest) < 0.0 ? -1.0 : 1.0;
-  return Vec3{sign * n(0), sign * n(1), sign * n(2)};
+  return {Vec3{sign * n(0), sign * n(1), sign * n(2)}, solver.eigenvalues()(0)};
+}
+
+/// Whether the nearest-neighbour directions, spread this much about their least spanned
+/// direction, could still have kInPlaneShare of them within the plane of some normal: those
+/// add less than kInPlaneCosine^2 each to the sum of squared cosines about any normal, the
+/// others at most 1, and no normal has a smaller sum than the least spanned one. An evenly
+/// sampled surface fails this after one pass over the lists, without the other two.
+bool could_lie_in_planes(double spread, std::size_t count) {
+  const double most = ((1.0 - kInPlaneShare) + kInPlaneCosine * kInPlaneCosine) *
+                      static_cast<double>(count) * (1.0 + 1e-9);  // rounding
+  return spread <= most;
 }
 
 std::size_t count_in_plane(const PointCloud& cloud, const NearestNeighborLists& lists,
@@ -126,8 +142,10 @@ std::optional<SliceStack> find_slice_stack(const PointCloud& cloud,
   if (count < kMinPoints || lists.row_length == 0) return std::nullopt;
   // Once from every direction, then again from those already near the plane, so that the few
   // points whose nearest neighbour lies across (strays, a plane's last points) do not tilt it.
-  Vec3 normal = least_spanned_direction(cloud, lists, Vec3{0, 0, 0}, 2.0);
-  normal = least_spanned_direction(cloud, lists, normal, 10.0 * kInPlaneCosine);
+  const LeastSpanned first = least_spanned_direction(cloud, lists, Vec3{0, 0, 0}, 2.0);
+  if (!could_lie_in_planes(first.spread, count)) return std::nullopt;
+  const Vec3 normal =
+      least_spanned_direction(cloud, lists, first.direction, 10.0 * kInPlaneCosine).direction;
   if (static_cast<double>(count_in_plane(cloud, lists, normal)) <
       kInPlaneShare * static_cast<double>(count))
     return std::nullopt;
