@@ -79,6 +79,7 @@ struct GraphComponents {
   std::size_t count() const { return size.size(); }
 };
 
+/// Of a graph stored symmetric, as NeighborhoodGraph is (each edge is read from one row).
 GraphComponents find_connected_components(const NeighborhoodGraph& graph);
 
 }  // namespace geoskel

@@ -1,7 +1,11 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
+#include <limits>
 #include <vector>
+
+#include "detail/sorting_network.hpp"
 
 namespace geoskel::detail {
 
@@ -24,6 +28,28 @@ double median_in_place(std::vector<T>& values) {
 template <class T>
 double upper_median_in_place(std::vector<T>& values) {
   return element_of_rank(values, values.size() / 2);
+}
+
+/// The lower median of count <= N values (count > 0) through a padded network of N, on a copy
+/// made by a loop of constant length, so that it stays in registers.
+template <std::size_t N, class T>
+double median_by_network(const T* values, std::size_t count) {
+  T v[N];
+  for (std::size_t i = 0; i < N; ++i) v[i] = i < count ? values[i] : std::numeric_limits<T>::max();
+  sort_by_network<N>(v);
+  return static_cast<double>(v[(count - 1) / 2]);
+}
+
+/// median_in_place, the same value, fast for up to 32 values (no NaN): by a sorting network
+/// on a copy, leaving the values in their order; more are reordered.
+template <class T>
+double small_median_in_place(std::vector<T>& values) {
+  const std::size_t count = values.size();
+  if (count == 0) return 0.0;
+  if (count <= 8) return median_by_network<8>(values.data(), count);
+  if (count <= 16) return median_by_network<16>(values.data(), count);
+  if (count <= 32) return median_by_network<32>(values.data(), count);
+  return median_in_place(values);
 }
 
 }  // namespace geoskel::detail

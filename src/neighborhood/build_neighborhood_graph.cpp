@@ -80,29 +80,6 @@ DefaultInitVector<float> nth_neighbor_distance(const PointCloud& cloud,
   return out;
 }
 
-/// Per point and rank r < n, whether the edge to its r-th neighbour j is longer than
-/// max_edge_ratio times j's n-th neighbour distance (j is among i's n nearest, so the edge is
-/// within i's own scale: only j's can cut it). Empty when max_edge_ratio is 0: nothing is cut.
-DefaultInitVector<char> edges_to_cut(const PointCloud& cloud,
-                                     const detail::NearestNeighborLists& lists, std::size_t n,
-                                     double max_edge_ratio) {
-  if (max_edge_ratio <= 0.0) return {};
-  const DefaultInitVector<float> scale = nth_neighbor_distance(cloud, lists, n);
-  DefaultInitVector<char> cut(cloud.size() * n);  // every entry is written below
-  const auto signed_count = static_cast<std::int64_t>(cloud.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t s = 0; s < signed_count; ++s) {
-    const auto i = static_cast<std::size_t>(s);
-    for (std::size_t r = 0; r < n; ++r) {
-      const std::uint32_t j = lists.indices[i * lists.row_length + r];
-      const bool too_long = distance(cloud.points[i], cloud.points[j]) >
-                            max_edge_ratio * static_cast<double>(scale[j]);
-      cut[i * n + r] = too_long ? 1 : 0;
-    }
-  }
-  return cut;
-}
-
 /// Per vertex, the largest share of a gap edge's length at it: how far apart in the geodesic
 /// its contour and the next may lie, which the level-set band must span.
 void add_contour_gaps(NeighborhoodGraph& graph, const PointCloud& cloud,
@@ -129,17 +106,26 @@ struct DirectedEdges {
   static constexpr char kKeptAndReversed = 2;
 };
 
+/// An edge i -> j (j among the n nearest of i) is cut when it is longer than max_edge_ratio
+/// times j's n-th neighbour distance: j is within i's own scale, so only j's can cut it. The
+/// reverse j -> i, where i is among j's n nearest, is cut by i's scale in turn, so one length
+/// and the two scales settle both directions.
 DirectedEdges directed_edges(const PointCloud& cloud, const detail::NearestNeighborLists& lists,
                              std::size_t order, double max_edge_ratio) {
   const std::size_t count = cloud.size();
-  const DefaultInitVector<char> cut = edges_to_cut(cloud, lists, order, max_edge_ratio);
-  auto kept = [&](std::size_t i, std::size_t r) { return cut.empty() || cut[i * order + r] == 0; };
-  auto has_edge = [&](std::size_t i, std::uint32_t j) {
-    const std::uint32_t* row = lists.indices.data() + i * lists.row_length;
-    for (std::size_t r = 0; r < order; ++r) {
-      if (row[r] == j && kept(i, r)) return true;
-    }
-    return false;
+  const bool cuts = max_edge_ratio > 0.0;
+  const DefaultInitVector<float> scale =
+      cuts ? nth_neighbor_distance(cloud, lists, order) : DefaultInitVector<float>{};
+  auto too_long = [&](double length, std::uint32_t end) {
+    return cuts && length > max_edge_ratio * static_cast<double>(scale[end]);
+  };
+  // Whether j is among the order nearest of i: all of them compared, without an early exit
+  // whose branch would be mispredicted about once an edge.
+  auto in_first = [&](std::uint32_t i, std::uint32_t j) {
+    const std::uint32_t* row = lists.indices.data() + std::size_t{i} * lists.row_length;
+    bool found = false;
+    for (std::size_t r = 0; r < order; ++r) found |= row[r] == j;
+    return found;
   };
   DirectedEdges edges;
   edges.order = order;
@@ -147,15 +133,17 @@ DirectedEdges directed_edges(const PointCloud& cloud, const detail::NearestNeigh
   const auto signed_count = static_cast<std::int64_t>(count);
 #pragma omp parallel for schedule(static)
   for (std::int64_t s = 0; s < signed_count; ++s) {
-    const auto i = static_cast<std::size_t>(s);
+    const auto i = static_cast<std::uint32_t>(s);
     for (std::size_t r = 0; r < order; ++r) {
-      if (!kept(i, r)) {
-        edges.kind[i * order + r] = DirectedEdges::kCut;
-        continue;
+      const std::uint32_t j = lists.indices[std::size_t{i} * lists.row_length + r];
+      const double length = cuts ? distance(cloud.points[i], cloud.points[j]) : 0.0;
+      char& kind = edges.kind[std::size_t{i} * order + r];
+      if (too_long(length, j)) {
+        kind = DirectedEdges::kCut;
+      } else {
+        const bool mutual = in_first(j, i) && !too_long(length, i);
+        kind = mutual ? DirectedEdges::kKept : DirectedEdges::kKeptAndReversed;
       }
-      const std::uint32_t j = lists.indices[i * lists.row_length + r];
-      const bool mutual = has_edge(j, static_cast<std::uint32_t>(i));
-      edges.kind[i * order + r] = mutual ? DirectedEdges::kKept : DirectedEdges::kKeptAndReversed;
     }
   }
   return edges;

@@ -8,9 +8,10 @@ namespace geoskel {
 GraphComponents find_connected_components(const NeighborhoodGraph& graph) {
   const std::size_t count = graph.vertex_count();
   detail::UnionFind sets(count);
+  // The graph is symmetric: each edge is in both rows, and joining it once is enough.
   for (std::size_t i = 0; i < count; ++i) {
     for (std::uint32_t e = graph.offsets[i]; e < graph.offsets[i + 1]; ++e) {
-      sets.unite(static_cast<std::uint32_t>(i), graph.targets[e]);
+      if (graph.targets[e] > i) sets.unite(static_cast<std::uint32_t>(i), graph.targets[e]);
     }
   }
   GraphComponents components;

@@ -43,7 +43,7 @@ std::vector<bool> find_outliers_in_lists(const PointCloud& cloud, const NearestN
     for (std::int64_t s = 0; s < signed_count; ++s) {
       const auto i = static_cast<std::size_t>(s);
       for (std::size_t r = 0; r < k; ++r) around[r] = spacing[lists.indices[i * row + r]];
-      const double local = median_in_place(around);
+      const double local = small_median_in_place(around);
       const bool sparse_beside_dense = spacing[i] > options.local_ratio * local;
       const bool far_from_all = spacing[i] > options.global_ratio * global;
       flag[i] = (sparse_beside_dense || far_from_all) ? 1 : 0;
