@@ -328,7 +328,7 @@ std::size_t first_query_size(std::size_t count, int neighbor_count, int min_neig
 NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, NearestNeighborLists lists,
                                                 int neighbor_count, int min_neighbor_count,
                                                 int max_neighbor_count, double max_edge_ratio,
-                                                bool bridge_contours) {
+                                                bool bridge_contours, GraphComponents* components) {
   const std::size_t count = cloud.size();
   const OrderRange range =
       order_range(count, neighbor_count, min_neighbor_count, max_neighbor_count);
@@ -341,6 +341,17 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
   lists.index.reset();  // its memory is wanted for the graph now
   if (neighbor_count > 0)
     return symmetric_graph(cloud, lists, bridges, neighbor_count, max_edge_ratio);
+  // Most clouds are connected at the floor order already, and then n is the floor: its graph
+  // and components settle that without the union-find over every order (0.04 s of a 1M-point
+  // run, one thread), and the components are wanted next anyway. Its cut edges only take
+  // edges away, so where the cut graph is connected the whole one is too.
+  NeighborhoodGraph floor = symmetric_graph(cloud, lists, bridges, range.first, max_edge_ratio);
+  GraphComponents floor_components = find_connected_components(floor);
+  auto floor_chosen = [&] {
+    if (components != nullptr) *components = std::move(floor_components);
+    return std::move(floor);
+  };
+  if (floor_components.count() <= 1) return floor_chosen();
   auto counts = component_counts_by_order(lists, bridges, count, range.first_query);
   int n = smallest_order_reaching(counts, range.first, 1);
   if (counts[static_cast<std::size_t>(n)] > 1 && range.first_query < range.cap) {
@@ -352,6 +363,10 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
   } else if (counts[static_cast<std::size_t>(n)] > 1) {
     n = smallest_order_reaching(counts, range.first, counts.back());
   }
+  // A longer query leaves the first ranks as they were (ties go to the smaller index), so the
+  // floor's graph stands: a cloud of several parts (a stray clump) mostly stays at the floor.
+  if (n == range.first) return floor_chosen();
+  floor = {};  // its memory, for the graph of order n
   return symmetric_graph(cloud, lists, bridges, n, max_edge_ratio);
 }
 

@@ -164,6 +164,7 @@ struct CleanGraph {
   std::vector<std::uint32_t> order;  // input index of each kept point, in Morton order
   PointCloud cloud;
   NeighborhoodGraph graph;
+  GraphComponents components;  // the graph's, where building it found them; else empty
 };
 
 CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& result) {
@@ -186,7 +187,7 @@ CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& re
   if (result.outlier_count == 0) {
     out.graph = detail::build_neighborhood_graph_from(
         out.cloud, std::move(lists), params.neighbor_count, params.min_neighbor_count,
-        params.max_neighbor_count, params.max_edge_ratio, params.bridge_contours);
+        params.max_neighbor_count, params.max_edge_ratio, params.bridge_contours, &out.components);
     return out;
   }
   if (kept.size() < 2) {
@@ -277,7 +278,9 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
 /// without them; returns the components of the final graph.
 GraphComponents leave_out_stray_components(const PointCloud& input, const Params& params,
                                            CleanGraph& clean, Result& result) {
-  GraphComponents components = find_connected_components(clean.graph);
+  GraphComponents components = clean.components.count() > 0
+                                   ? std::move(clean.components)
+                                   : find_connected_components(clean.graph);
   const std::size_t min_points = params.min_component_points > 0
                                      ? static_cast<std::size_t>(params.min_component_points)
                                      : 2 * static_cast<std::size_t>(clean.graph.neighbor_count + 1);

@@ -128,7 +128,9 @@ TEST_F(ExtractLimits, NoProgressLineWhenStderrIsNotATerminal) {
 }
 
 TEST_F(ExtractLimits, SigtermLeavesNoFileBehind) {
-  write_cylinder_ply("big.ply", 300000);
+  // Large enough to be still running when killed after 0.7 s: 300k points came to finish
+  // within that time in a Release build.
+  write_cylinder_ply("big.ply", 1000000);
   const std::string cli = GEOSKEL_CLI_PATH;
   const std::string input = path("big.ply"), output = path("out.swc"), labels = path("l.ply");
   std::vector<std::string> args = {cli, "extract", input, "-o", output, "--labels", labels, "-q"};

@@ -7,6 +7,7 @@
 
 #include "geoskel/error.hpp"
 #include "geoskel/neighborhood_graph.hpp"
+#include "neighborhood/nearest_neighbor_lists.hpp"
 
 namespace geoskel {
 namespace {
@@ -110,6 +111,43 @@ TEST(BuildNeighborhoodGraph, DuplicatePointsGiveZeroLengthEdges) {
   const NeighborhoodGraph g = build_neighborhood_graph(cloud, 0, 5, 24);
   EXPECT_EQ(find_connected_components(g).count(), 1u);
   EXPECT_EQ(*std::min_element(g.lengths.begin(), g.lengths.end()), 0.0F);
+}
+
+/// build_neighborhood_graph_from with the components asked for: the same graph as without, and
+/// the components, when given, those of the graph.
+void expect_graph_and_components_agree(const PointCloud& cloud, int floor, int cap,
+                                       bool components_expected) {
+  GraphComponents components;
+  const NeighborhoodGraph g = detail::build_neighborhood_graph_from(
+      cloud, detail::find_nearest_neighbors(cloud, 1), 0, floor, cap, 3.0, true, &components);
+  const NeighborhoodGraph plain = build_neighborhood_graph(cloud, 0, floor, cap);
+  EXPECT_EQ(g.neighbor_count, plain.neighbor_count);
+  EXPECT_EQ(g.offsets, plain.offsets);
+  EXPECT_EQ(g.targets, plain.targets);
+  EXPECT_EQ(components.count() > 0, components_expected);
+  if (components.count() == 0) return;
+  const GraphComponents found = find_connected_components(g);
+  EXPECT_EQ(components.label, found.label);
+  EXPECT_EQ(components.size, found.size);
+}
+
+TEST(BuildNeighborhoodGraph, TheComponentsFoundWhileChoosingNAreTheGraphs) {
+  // Connected at the floor: the floor's graph and its components are kept.
+  expect_graph_and_components_agree(random_cloud(2000, 3), 10, 24, true);
+  // Apart at every order, n stays at the floor: kept too, also after the query up to the cap
+  // (24) that shows no order joins them, and without it (12, the first query's length).
+  PointCloud apart = random_cloud(300, 1);
+  for (const Vec3& p : random_cloud(300, 2).points) apart.points.push_back(p + Vec3{100, 0, 0});
+  expect_graph_and_components_agree(apart, 10, 24, true);
+  expect_graph_and_components_agree(apart, 10, 12, true);
+  // Joined only above the floor (two clusters a little apart): another graph, found without.
+  PointCloud near = random_cloud(300, 1);
+  for (const Vec3& p : random_cloud(300, 2).points) near.points.push_back(p + Vec3{1.12, 0, 0});
+  GraphComponents unused;
+  const NeighborhoodGraph g = detail::build_neighborhood_graph_from(
+      near, detail::find_nearest_neighbors(near, 1), 0, 2, 40, 3.0, true, &unused);
+  ASSERT_GT(g.neighbor_count, 2) << "the clusters must join above the floor for this case";
+  expect_graph_and_components_agree(near, 2, 40, false);
 }
 
 TEST(BuildNeighborhoodGraph, ResultDoesNotDependOnThreadCount) {
