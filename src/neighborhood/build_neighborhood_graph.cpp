@@ -384,7 +384,10 @@ NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor
 
 std::vector<float> vertex_mean_edge_length(const NeighborhoodGraph& graph) {
   std::vector<float> out(graph.vertex_count(), 0.0F);
-  for (std::size_t v = 0; v < out.size(); ++v) {
+  const auto signed_count = static_cast<std::int64_t>(out.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto v = static_cast<std::size_t>(s);
     double sum = 0.0;
     for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) sum += graph.lengths[e];
     const std::uint32_t degree = graph.offsets[v + 1] - graph.offsets[v];
@@ -396,15 +399,35 @@ std::vector<float> vertex_mean_edge_length(const NeighborhoodGraph& graph) {
 std::vector<float> vertex_spacing(const NeighborhoodGraph& graph) {
   std::vector<float> out = vertex_mean_edge_length(graph);
   if (graph.contour_gap.empty()) return out;
-  for (std::size_t v = 0; v < out.size(); ++v) out[v] = std::max(out[v], graph.contour_gap[v]);
+  const auto signed_count = static_cast<std::int64_t>(out.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto v = static_cast<std::size_t>(s);
+    out[v] = std::max(out[v], graph.contour_gap[v]);
+  }
   return out;
 }
 
 double mean_edge_length(const NeighborhoodGraph& graph) {
   if (graph.lengths.empty()) return 0.0;
+  // Summed in blocks of a fixed size, in parallel, and the blocks' sums in order: the same
+  // sum whatever the threads, without one chain of dependent additions over every edge.
+  constexpr std::size_t kBlock = 1 << 14;
+  const std::size_t size = graph.lengths.size();
+  const std::size_t block_count = (size + kBlock - 1) / kBlock;
+  std::vector<double> block_sum(block_count, 0.0);
+  const auto signed_blocks = static_cast<std::int64_t>(block_count);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t b = 0; b < signed_blocks; ++b) {
+    const std::size_t first = static_cast<std::size_t>(b) * kBlock;
+    const std::size_t last = std::min(size, first + kBlock);
+    double sum = 0.0;
+    for (std::size_t e = first; e < last; ++e) sum += graph.lengths[e];
+    block_sum[static_cast<std::size_t>(b)] = sum;
+  }
   double sum = 0.0;
-  for (float length : graph.lengths) sum += length;
-  return sum / static_cast<double>(graph.lengths.size());
+  for (const double part : block_sum) sum += part;
+  return sum / static_cast<double>(size);
 }
 
 }  // namespace geoskel
