@@ -18,6 +18,7 @@
 #include "exit_codes.hpp"
 #include "geoskel/downsample.hpp"
 #include "geoskel/error.hpp"
+#include "geoskel/estimate_memory.hpp"
 #include "geoskel/extract_skeleton.hpp"
 #include "geoskel/header_point_count.hpp"
 #include "geoskel/presets.hpp"
@@ -33,10 +34,19 @@
 namespace geoskel::cli {
 namespace {
 
-// Heap faulted in before a run, per point: three quarters of the smallest peak measured (the
-// benchmark tree at n = 10, 324 bytes a point at 1M points), so that the peak stays the run's
-// own; 1M points went from 2.80 to 2.54 s on 2 threads on this VM.
-constexpr std::size_t kPrefaultBytesPerPoint = 240;
+// Heap faulted in before a run, per point: about the smallest peak measured (the benchmark
+// tree at n = 10, 325 bytes a point at 1M points), so that most of the run's pages are faulted
+// in beforehand, from all threads and in huge pages, instead of one by one as the stages first
+// touch them. Interleaved at 1M points (2 threads): 240 bytes 1.92 s and 325 MB peak, 320
+// bytes 1.80 s and 334 MB, 360 bytes 1.85 s and 373 MB. Never more than the run's estimated
+// peak (prefault_bytes), which --max-memory has already allowed.
+constexpr std::size_t kPrefaultBytesPerPoint = 320;
+
+std::size_t prefault_bytes(std::size_t points, const Params& params) {
+  const std::uint64_t estimate = estimate_peak_bytes(points, params);
+  return static_cast<std::size_t>(
+      std::min<std::uint64_t>(std::uint64_t{points} * kPrefaultBytesPerPoint, estimate));
+}
 
 bool has_skeleton_extension(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
@@ -128,7 +138,7 @@ void check_limits_of_header(const ExtractOptions& options) {
   if (count) {
     check_limits(options.input, static_cast<std::size_t>(*count), options.params,
                  options.max_points, max_memory_of(options));
-    prefault_heap(static_cast<std::size_t>(*count) * kPrefaultBytesPerPoint,
+    prefault_heap(prefault_bytes(static_cast<std::size_t>(*count), options.params),
                   options.params.threads);
   }
 }
@@ -168,7 +178,7 @@ Result extract_with_limits(const ExtractOptions& options, const PointCloud& clou
   // The reader has allocated the points by now (its buffer is gone); the pipeline, which
   // needs ten to thirty times as much, has not.
   check_limits(options.input, points.size(), params, options.max_points, max_memory);
-  prefault_heap(points.size() * kPrefaultBytesPerPoint, params.threads);
+  prefault_heap(prefault_bytes(points.size(), params), params.threads);
   ProgressLine progress(options.input, options.progress && !options.quiet);
   RunOptions run;
   run.progress = [&progress](std::string_view stage, double fraction) {
