@@ -47,19 +47,20 @@ struct PointGroups {
 
 PointGroups point_groups(std::span<const std::int32_t> vertex_node,
                          std::span<const std::int32_t> vertex_level, std::size_t node_count) {
-  std::vector<std::int32_t> node_key(vertex_node.size(), -1);
-  std::vector<std::int32_t> level_key(vertex_node.size(), -1);
+  auto grouped = [&](std::size_t v) {
+    const std::int32_t node = vertex_node[v];
+    return node >= 0 && static_cast<std::size_t>(node) < node_count && vertex_level[v] >= 0;
+  };
   std::int32_t top_level = -1;
   for (std::size_t v = 0; v < vertex_node.size(); ++v) {
-    const std::int32_t node = vertex_node[v];
-    const std::int32_t level = vertex_level[v];
-    if (node < 0 || static_cast<std::size_t>(node) >= node_count || level < 0) continue;
-    node_key[v] = node;
-    level_key[v] = level;
-    top_level = std::max(top_level, level);
+    if (grouped(v)) top_level = std::max(top_level, vertex_level[v]);
   }
-  return {detail::GroupedIndices(node_key, node_count),
-          detail::GroupedIndices(level_key, static_cast<std::size_t>(top_level + 1))};
+  return {detail::GroupedIndices(
+              vertex_node.size(), node_count,
+              [&](std::size_t v) { return grouped(v) ? std::int64_t{vertex_node[v]} : -1; }),
+          detail::GroupedIndices(
+              vertex_node.size(), static_cast<std::size_t>(top_level + 1),
+              [&](std::size_t v) { return grouped(v) ? std::int64_t{vertex_level[v]} : -1; })};
 }
 
 /// The tube's radius at a split: the median over the branch above it, whose rings are whole
