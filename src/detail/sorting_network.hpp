@@ -4,8 +4,8 @@
 // count, padded with the type's largest value. Every comparison is a min and a max, without a
 // branch, where nth_element's partitioning mispredicts about a branch per comparison on random
 // values: at 1M points (2 threads) the outlier test's medians of eight spacings took 0.043 s
-// with nth_element and 0.005 s with the network (measured; outputs identical). Sorting the neighborhood graph's
-// rows (10 to 30 indices) gained nothing over std::sort, and stays with it.
+// with nth_element and 0.005 s with the network (measured; outputs identical). Sorting the
+// neighborhood graph's rows (10 to 30 indices) gained nothing over std::sort, and stays with it.
 
 #include <algorithm>
 #include <array>
