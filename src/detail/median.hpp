@@ -31,11 +31,14 @@ double upper_median_in_place(std::vector<T>& values) {
 }
 
 /// The lower median of count <= N values (count > 0) through a padded network of N, on a copy
-/// made by a loop of constant length, so that it stays in registers.
+/// made by a loop of constant length, so that it stays in registers. The padding sorts after
+/// every value, infinities included.
 template <std::size_t N, class T>
 double median_by_network(const T* values, std::size_t count) {
+  constexpr T kPad = std::numeric_limits<T>::has_infinity ? std::numeric_limits<T>::infinity()
+                                                          : std::numeric_limits<T>::max();
   T v[N];
-  for (std::size_t i = 0; i < N; ++i) v[i] = i < count ? values[i] : std::numeric_limits<T>::max();
+  for (std::size_t i = 0; i < N; ++i) v[i] = i < count ? values[i] : kPad;
   sort_by_network<N>(v);
   return static_cast<double>(v[(count - 1) / 2]);
 }

@@ -1,7 +1,7 @@
 #pragma once
 
 // Sorting a few values by a sorting network: Batcher's odd-even merge sort over a power-of-two
-// count, padded with the type's largest value. Every comparison is a min and a max, without a
+// count (a shorter list is padded by the caller). Every comparison is a min and a max, without a
 // branch, where nth_element's partitioning mispredicts about a branch per comparison on random
 // values: at 1M points (2 threads) the outlier test's medians of eight spacings took 0.043 s
 // with nth_element and 0.005 s with the network (measured; outputs identical). Sorting the

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -28,6 +29,14 @@ TEST(SmallMedian, EqualsTheMedianOfNthElementForEveryCountUpTo40) {
       }
     }
   }
+}
+
+TEST(SmallMedian, InfiniteValuesCountAsTheLargest) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> values = {inf, inf, 1.0};
+  EXPECT_EQ(small_median_in_place(values), inf);
+  values = {inf, 2.0, 1.0, inf};
+  EXPECT_EQ(small_median_in_place(values), 2.0);
 }
 
 }  // namespace
