@@ -167,6 +167,29 @@ struct CleanGraph {
   GraphComponents components;  // the graph's, where building it found them; else empty
 };
 
+/// Builds clean.graph over clean.cloud from `lists`, keeping the components where building it
+/// found them (see take_components).
+void build_graph(CleanGraph& clean, const Params& params, detail::NearestNeighborLists lists) {
+  clean.components = {};
+  clean.graph = detail::build_neighborhood_graph_from(
+      clean.cloud, std::move(lists), params.neighbor_count, params.min_neighbor_count,
+      params.max_neighbor_count, params.max_edge_ratio, params.bridge_contours, &clean.components);
+}
+
+/// build_graph from a query of its own, as build_neighborhood_graph makes.
+void rebuild_graph(CleanGraph& clean, const Params& params) {
+  const std::size_t k =
+      detail::first_query_size(clean.cloud.size(), params.neighbor_count, params.min_neighbor_count,
+                               params.max_neighbor_count);
+  build_graph(clean, params, detail::find_nearest_neighbors(clean.cloud, k));
+}
+
+/// The components of clean.graph: those its building found, else searched for now.
+GraphComponents take_components(CleanGraph& clean) {
+  if (clean.components.count() > 0) return std::move(clean.components);
+  return find_connected_components(clean.graph);
+}
+
 CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& result) {
   CleanGraph out;
   out.order = detail::spatial_order(input);
@@ -185,9 +208,7 @@ CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& re
   }
   result.outlier_count = static_cast<std::uint32_t>(out.order.size() - kept.size());
   if (result.outlier_count == 0) {
-    out.graph = detail::build_neighborhood_graph_from(
-        out.cloud, std::move(lists), params.neighbor_count, params.min_neighbor_count,
-        params.max_neighbor_count, params.max_edge_ratio, params.bridge_contours, &out.components);
+    build_graph(out, params, std::move(lists));
     return out;
   }
   if (kept.size() < 2) {
@@ -195,9 +216,7 @@ CleanGraph clean_graph(const PointCloud& input, const Params& params, Result& re
   }
   out.order = std::move(kept);
   out.cloud = reordered(input, out.order);
-  out.graph = build_neighborhood_graph(out.cloud, params.neighbor_count, params.min_neighbor_count,
-                                       params.max_neighbor_count, params.max_edge_ratio,
-                                       params.bridge_contours);
+  rebuild_graph(out, params);
   return out;
 }
 
@@ -278,9 +297,7 @@ bool drop_stray_components(const NeighborhoodGraph& graph, const GraphComponents
 /// without them; returns the components of the final graph.
 GraphComponents leave_out_stray_components(const PointCloud& input, const Params& params,
                                            CleanGraph& clean, Result& result) {
-  GraphComponents components = clean.components.count() > 0
-                                   ? std::move(clean.components)
-                                   : find_connected_components(clean.graph);
+  GraphComponents components = take_components(clean);
   const std::size_t min_points = params.min_component_points > 0
                                      ? static_cast<std::size_t>(params.min_component_points)
                                      : 2 * static_cast<std::size_t>(clean.graph.neighbor_count + 1);
@@ -291,10 +308,8 @@ GraphComponents leave_out_stray_components(const PointCloud& input, const Params
        drop_stray_components(clean.graph, components, min_points, clean.order, result);
        ++round) {
     clean.cloud = reordered(input, clean.order);
-    clean.graph = build_neighborhood_graph(clean.cloud, params.neighbor_count,
-                                           params.min_neighbor_count, params.max_neighbor_count,
-                                           params.max_edge_ratio, params.bridge_contours);
-    components = find_connected_components(clean.graph);
+    rebuild_graph(clean, params);
+    components = take_components(clean);
   }
   return components;
 }
