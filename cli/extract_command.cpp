@@ -317,6 +317,9 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
                 "Keep the short leaf branches whose end touches the surface farther along the "
                 "tree (fronts that split around a hole and stopped where they met again) and "
                 "the arcs of rings cut by a hole, which are removed or merged by default");
+  cmd->add_flag("--no-tip-extension", options.no_tip_extension,
+                "End each tip at its last section kept, instead of extending a closed tip to "
+                "where its axis ends (one radius inside the cap's pole)");
   cmd->add_flag("--no-circle-fit", options.no_circle_fit,
                 "Axis points are the sections' barycenters (the paper) instead of the centres of "
                 "fitted circles and cylinders");
@@ -390,6 +393,7 @@ int run_extract_command(ExtractOptions& options) {
     options.params.section_rule = parse_section_rule(options.sections);
     if (options.no_branch_placement) options.params.place_branch_nodes = false;
     if (options.keep_hole_tips) options.params.drop_hole_tips = false;
+    if (options.no_tip_extension) options.params.extend_tips = false;
     if (options.no_circle_fit) options.params.fit_circles = false;
     if (options.no_contour_bridges) options.params.bridge_contours = false;
     if (options.no_fit) options.params.compute_fit = false;

@@ -37,6 +37,7 @@ struct ExtractOptions {
   bool paper = false;
   bool no_branch_placement = false;
   bool keep_hole_tips = false;
+  bool no_tip_extension = false;
   bool no_circle_fit = false;
   bool no_contour_bridges = false;
   std::string max_memory;        ///< --max-memory: "4G", "500M", bytes; empty: 80 % of the RAM

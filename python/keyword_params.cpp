@@ -149,6 +149,8 @@ const std::vector<Keyword>& keywords() {
              &Params::place_branch_nodes),
       member("drop_hole_tips", "remove hole fronts, merge arcs of rings cut by holes",
              &Params::drop_hole_tips),
+      member("extend_tips", "extend each closed tip to one radius inside its cap's pole",
+             &Params::extend_tips),
       member("smooth_spacing", "resample each branch as a spline at this spacing; 0 = off",
              &Params::smooth_spacing),
       member("max_edge_ratio", "cut graph edges longer than this many n-th-neighbour distances",

@@ -115,6 +115,9 @@ struct Params {
   /// merge_hole_arcs); false keeps both. Not applied with keep_loops, where such facing tips
   /// are where the loops close.
   bool drop_hole_tips = true;
+  /// Extend each closed tip to where its medial axis ends, one radius inside the cap's pole
+  /// (see extend_tips); false ends the skeleton at the last section kept.
+  bool extend_tips = true;
   /// Each branch replaced by a smoothing spline resampled at this spacing (cloud units; see
   /// smooth_skeleton). 0 keeps one node per section, as the paper does.
   double smooth_spacing = 0.0;

@@ -71,6 +71,21 @@ std::vector<std::int32_t> merge_hole_arcs(Skeleton& skeleton, const PointCloud& 
                                           std::span<const std::int32_t> vertex_node,
                                           std::span<const std::int32_t> vertex_level);
 
+/// Extends every closed tip (a leaf, or a root with one child) to where its medial axis ends:
+/// the last nodes kept stop short of it (trim_tip_caps drops a cap's shrinking rings, and a
+/// sparse tip's last levels are crossed in a few jagged sections). Along the line from the
+/// node three radii r inward to the tip, the tip's points within 1.5 r of that line reach to a
+/// far end (their 99th percentile along it). Where the points at that end lie near the line,
+/// it is a cap's pole, and a node with the run's median radius goes one radius before it, when
+/// that is more than 0.1 r and at most 3 r beyond the tip. Open ends (a cut stem, a vessel's
+/// inlet: the points at the far end form a rim) and tips with fewer than 24 points in the tube
+/// stay. `spacing` > 0 divides the new edge into pieces at most that long (with smoothing).
+/// `vertex_node` is each cloud point's node (-1 for none), as PointLabels::node in the cloud's
+/// order. Returns the old-to-new node map (new nodes come after the old ones in the old
+/// numbering; parents stay first).
+std::vector<std::int32_t> extend_tips(Skeleton& skeleton, const PointCloud& cloud,
+                                      std::span<const std::int32_t> vertex_node, double spacing);
+
 /// Reorders the nodes so that every parent comes before its children (breadth first from the
 /// roots, roots and children in their old order). Returns, per old node, its new index.
 std::vector<std::int32_t> order_parents_first(Skeleton& skeleton);

@@ -431,6 +431,14 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
     relabel(drop_hole_tips(skeleton, graph, labels.node));
   }
   if (!arcs.empty()) detail::move_nodes_to_arc_centres(arcs, linked_to_final, skeleton);
+  // Last, on the final positions: the tips' points are those of their nodes, caps included.
+  if (params.extend_tips) {
+    const std::vector<std::int32_t> map =
+        extend_tips(skeleton, cloud, labels.node, params.smooth_spacing);
+    for (std::int32_t& node : labels.node) {
+      if (node >= 0) node = map[static_cast<std::size_t>(node)];
+    }
+  }
   clock.done("labels");
   // After refine, so that pruning, branch placement and smoothing only ever see a tree.
   if (params.keep_loops) {

@@ -115,6 +115,7 @@ void apply_paper_method(Params& params) {
   params.cap_radius_ratio = 0.0;
   params.place_branch_nodes = false;
   params.drop_hole_tips = false;
+  params.extend_tips = false;
   params.outliers.local_ratio = 0.0;
   params.min_component_points = 1;
   params.max_edge_ratio = 0.0;

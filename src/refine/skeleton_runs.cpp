@@ -21,6 +21,29 @@ std::vector<std::size_t> child_run(const Skeleton& skeleton, const SkeletonChild
   return run;
 }
 
+std::vector<std::size_t> end_run(const Skeleton& skeleton, const SkeletonChildren& kids,
+                                 std::size_t tip, double max_length) {
+  const bool upward = kids.count(tip) == 0;
+  std::vector<std::size_t> run{tip};
+  double length = 0.0;
+  for (std::size_t at = tip;;) {
+    std::size_t next = 0;
+    if (upward) {
+      if (skeleton.nodes[at].parent < 0) break;
+      next = static_cast<std::size_t>(skeleton.nodes[at].parent);
+    } else {
+      if (kids.count(at) != 1) break;
+      next = kids.of(at)[0];
+    }
+    if (kids.count(next) != 1) break;  // a branch node (or, downward, a tip) ends the run
+    length += distance(skeleton.nodes[at].position, skeleton.nodes[next].position);
+    if (length > max_length) break;
+    run.push_back(next);
+    at = next;
+  }
+  return run;
+}
+
 void parent_run(const Skeleton& skeleton, const SkeletonChildren& kids, std::size_t branch,
                 std::vector<std::size_t>& nodes, std::vector<double>& arc) {
   nodes.clear();

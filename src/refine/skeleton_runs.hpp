@@ -36,6 +36,12 @@ struct LeafBranch {
 /// first (a component that is one chain has no leaf branch: it is a whole tree, not a spur).
 LeafBranch leaf_branch(const Skeleton& skeleton, const SkeletonChildren& kids, std::size_t tip);
 
+/// The nodes of the end run starting at `tip` (a leaf, or a root with one child) and moving
+/// along the curve (up through parents from a leaf, down through the only child from a root)
+/// until a branch node or `max_length` of curve; `tip` first.
+std::vector<std::size_t> end_run(const Skeleton& skeleton, const SkeletonChildren& kids,
+                                 std::size_t tip, double max_length);
+
 /// The upper median of the nodes' radii; `nodes` must not be empty.
 double median_radius(const Skeleton& skeleton, const std::vector<std::size_t>& nodes);
 

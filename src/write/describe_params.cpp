@@ -26,6 +26,7 @@ std::string describe_params(const Params& params) {
   field("cap_radius_ratio", params.cap_radius_ratio);
   out += params.place_branch_nodes ? " place_branch_nodes=true" : " place_branch_nodes=false";
   out += params.drop_hole_tips ? " drop_hole_tips=true" : " drop_hole_tips=false";
+  out += params.extend_tips ? " extend_tips=true" : " extend_tips=false";
   out += params.fit_circles ? " fit_circles=true" : " fit_circles=false";
   field("smooth_spacing", params.smooth_spacing);
   field("max_edge_ratio", params.max_edge_ratio);

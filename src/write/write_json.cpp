@@ -60,6 +60,7 @@ void append_params(std::string& out, const Result& report) {
   out +=
       params.place_branch_nodes ? ",\"place_branch_nodes\":true" : ",\"place_branch_nodes\":false";
   out += params.drop_hole_tips ? ",\"drop_hole_tips\":true" : ",\"drop_hole_tips\":false";
+  out += params.extend_tips ? ",\"extend_tips\":true" : ",\"extend_tips\":false";
   out += params.fit_circles ? ",\"fit_circles\":true" : ",\"fit_circles\":false";
   append_member(out, "smooth_spacing", params.smooth_spacing);
   append_member(out, "max_edge_ratio", params.max_edge_ratio);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <set>
 
 #include "geoskel/error.hpp"
@@ -88,6 +90,40 @@ TEST(ExtractSkeleton, BranchingTreeIsCovered) {
   EXPECT_GT(score.coverage, 0.9);
   EXPECT_LT(score.spurious_share, 0.05);
   EXPECT_EQ(score.endpoints, score.truth_endpoints);
+}
+
+/// The largest distance, in the tip's radius, from a true tip to the nearest skeleton tip.
+double farthest_tip_gap(const Skeleton& skeleton, const test::Centerline& truth) {
+  const std::vector<std::uint32_t> children = child_counts(skeleton);
+  std::vector<Vec3> ends;
+  for (std::size_t i = 0; i < skeleton.size(); ++i) {
+    const bool leaf = children[i] == 0 && skeleton.nodes[i].parent >= 0;
+    const bool root_end = children[i] == 1 && skeleton.nodes[i].parent < 0;
+    if (leaf || root_end) ends.push_back(skeleton.nodes[i].position);
+  }
+  const std::vector<std::size_t> degree = test::centerline_degrees(truth);
+  double worst = 0.0;
+  for (std::size_t t = 0; t < truth.nodes.size(); ++t) {
+    if (degree[t] != 1) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec3& e : ends) nearest = std::min(nearest, distance(e, truth.nodes[t].position));
+    worst = std::max(worst, nearest / truth.nodes[t].radius);
+  }
+  return worst;
+}
+
+TEST(ExtractSkeleton, TipsReachTheCentresOfTheirCaps) {
+  // The last sections of a closed tip are its cap's rings, trimmed, and a thin tip's last
+  // levels are crossed sparsely: without the extension, the depth-5 tree's farthest tip ended
+  // 2.3 r short of its cap's centre, with it 0.9 r.
+  test::RandomTreeOptions tree;
+  tree.depth = 5;
+  const auto shape = sampled("tree", test::random_tree(tree), 20000);
+  const Result result = extract_skeleton(shape.cloud);
+  EXPECT_LT(farthest_tip_gap(result.skeleton, shape.truth), 1.0);
+  Params short_tips;
+  short_tips.extend_tips = false;
+  EXPECT_GT(farthest_tip_gap(extract_skeleton(shape.cloud, short_tips).skeleton, shape.truth), 1.5);
 }
 
 TEST(ExtractSkeleton, EveryPointBelongsToOneNodeOfItsComponent) {
