@@ -26,8 +26,8 @@ TEST(WriteSwc, HeaderRecordsTheParameters) {
   EXPECT_NE(text.find("\n# params neighbor_count=8 min_neighbor_count=6 max_neighbor_count=20 "
                       "level_count=40 alpha=0.05 beta=0.9 source=lowest-z sections=paper "
                       "cut_factor=1.25 spur_length=3 cap_radius_ratio=0.85 "
-                      "place_branch_nodes=true drop_hole_tips=true extend_tips=true fit_circles=true "
-                      "smooth_spacing=0 max_edge_ratio=3 "
+                      "place_branch_nodes=true drop_hole_tips=true extend_tips=true "
+                      "fit_circles=true smooth_spacing=0 max_edge_ratio=3 "
                       "bridge_contours=true outlier_ratio=3 "
                       "outlier_global_ratio=20 min_component_points=0\n"),
             std::string::npos)
