@@ -418,27 +418,23 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
   const std::vector<std::int32_t> component_node = root_per_component(skeleton, components.count());
   PointLabels labels =
       detail::label_points(field, components, levels, sections, section_node, component_node);
-  // With --keep-loops the facing tips are where loops close, and the loops are kept instead.
+  // Every change to the nodes after labelling carries the point labels and the linked nodes'
+  // map along.
   std::vector<std::int32_t> linked_to_final = remap;
+  auto relabel = [&labels, &linked_to_final](const std::vector<std::int32_t>& map) {
+    for (std::int32_t& node : labels.node) {
+      if (node >= 0) node = map[static_cast<std::size_t>(node)];
+    }
+    linked_to_final = compose_node_maps(linked_to_final, map);
+  };
+  // With --keep-loops the facing tips are where loops close, and the loops are kept instead.
   if (params.drop_hole_tips && !params.keep_loops) {
-    auto relabel = [&labels, &linked_to_final](const std::vector<std::int32_t>& map) {
-      for (std::int32_t& node : labels.node) {
-        if (node >= 0) node = map[static_cast<std::size_t>(node)];
-      }
-      linked_to_final = compose_node_maps(linked_to_final, map);
-    };
     relabel(merge_hole_arcs(skeleton, cloud, graph, labels.node, labels.level));
     relabel(drop_hole_tips(skeleton, graph, labels.node));
   }
   if (!arcs.empty()) detail::move_nodes_to_arc_centres(arcs, linked_to_final, skeleton);
   // Last, on the final positions: the tips' points are those of their nodes, caps included.
-  if (params.extend_tips) {
-    const std::vector<std::int32_t> map =
-        extend_tips(skeleton, cloud, labels.node, params.smooth_spacing);
-    for (std::int32_t& node : labels.node) {
-      if (node >= 0) node = map[static_cast<std::size_t>(node)];
-    }
-  }
+  if (params.extend_tips) relabel(extend_tips(skeleton, cloud, labels.node, params.smooth_spacing));
   clock.done("labels");
   // After refine, so that pruning, branch placement and smoothing only ever see a tree.
   if (params.keep_loops) {

@@ -49,10 +49,8 @@ struct TipRun {
 
 bool tip_run(const Skeleton& skeleton, const detail::SkeletonChildren& kids, std::size_t tip,
              TipRun& out) {
-  std::vector<double> radii;
-  for (std::size_t k : detail::end_run(skeleton, kids, tip, 1e300))
-    radii.push_back(skeleton.nodes[k].radius);
-  const double branch_radius = detail::upper_median_in_place(radii);
+  const double branch_radius =
+      detail::median_radius(skeleton, detail::end_run(skeleton, kids, tip, 1e300));
   if (!(branch_radius > 0.0)) return false;
   out.tip = tip;
   out.nodes = detail::end_run(skeleton, kids, tip, kRunRadii * branch_radius);
@@ -167,10 +165,9 @@ std::vector<std::int32_t> extend_tips(Skeleton& skeleton, const PointCloud& clou
   const detail::SkeletonChildren kids(skeleton);
   std::vector<TipRun> runs;
   for (std::size_t i = 0; i < skeleton.size(); ++i) {
-    const bool leaf = kids.count(i) == 0 && skeleton.nodes[i].parent >= 0;
-    const bool root_end = kids.count(i) == 1 && skeleton.nodes[i].parent < 0;
     TipRun run;
-    if ((leaf || root_end) && tip_run(skeleton, kids, i, run)) runs.push_back(std::move(run));
+    if (detail::is_curve_end(skeleton, i, kids.count(i)) && tip_run(skeleton, kids, i, run))
+      runs.push_back(std::move(run));
   }
   const std::vector<std::vector<Vec3>> points =
       run_points(cloud, vertex_node, runs, skeleton.size());

@@ -36,6 +36,12 @@ struct LeafBranch {
 /// first (a component that is one chain has no leaf branch: it is a whole tree, not a spur).
 LeafBranch leaf_branch(const Skeleton& skeleton, const SkeletonChildren& kids, std::size_t tip);
 
+/// Whether `node`, with `child_count` children, ends a curve: a leaf below its parent, or a
+/// root with one child (degree 1 in the undirected tree; a lone node is not).
+inline bool is_curve_end(const Skeleton& skeleton, std::size_t node, std::size_t child_count) {
+  return child_count + (skeleton.nodes[node].parent >= 0 ? 1 : 0) == 1;
+}
+
 /// The nodes of the end run starting at `tip` (a leaf, or a root with one child) and moving
 /// along the curve (up through parents from a leaf, down through the only child from a root)
 /// until a branch node or `max_length` of curve; `tip` first.

@@ -33,16 +33,11 @@ std::vector<std::int32_t> trim_tip_caps(Skeleton& skeleton, double ratio) {
   std::vector<bool> keep(skeleton.size(), true);
   const detail::SkeletonChildren kids(skeleton);
   for (std::size_t i = 0; i < skeleton.size(); ++i) {
-    const bool leaf = kids.count(i) == 0 && skeleton.nodes[i].parent >= 0;
-    const bool root_end = kids.count(i) == 1 && skeleton.nodes[i].parent < 0;
-    if (!leaf && !root_end) continue;
+    if (!detail::is_curve_end(skeleton, i, kids.count(i))) continue;
     // Look about four radii in: far enough to see the branch's own radius past the cap.
-    std::vector<double> radii;
-    for (std::size_t k : detail::end_run(skeleton, kids, i, 1e300))
-      radii.push_back(skeleton.nodes[k].radius);
-    mark_cap(skeleton,
-             detail::end_run(skeleton, kids, i, 4.0 * detail::upper_median_in_place(radii)), ratio,
-             keep);
+    const double branch_radius =
+        detail::median_radius(skeleton, detail::end_run(skeleton, kids, i, 1e300));
+    mark_cap(skeleton, detail::end_run(skeleton, kids, i, 4.0 * branch_radius), ratio, keep);
   }
   return keep_nodes(skeleton, keep);
 }

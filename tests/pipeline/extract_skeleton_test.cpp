@@ -9,6 +9,7 @@
 
 #include "geoskel/error.hpp"
 #include "geoskel/extract_skeleton.hpp"
+#include "refine/skeleton_runs.hpp"
 #include "support/centerline_metrics.hpp"
 #include "support/synthetic_shapes.hpp"
 
@@ -97,9 +98,7 @@ double farthest_tip_gap(const Skeleton& skeleton, const test::Centerline& truth)
   const std::vector<std::uint32_t> children = child_counts(skeleton);
   std::vector<Vec3> ends;
   for (std::size_t i = 0; i < skeleton.size(); ++i) {
-    const bool leaf = children[i] == 0 && skeleton.nodes[i].parent >= 0;
-    const bool root_end = children[i] == 1 && skeleton.nodes[i].parent < 0;
-    if (leaf || root_end) ends.push_back(skeleton.nodes[i].position);
+    if (detail::is_curve_end(skeleton, i, children[i])) ends.push_back(skeleton.nodes[i].position);
   }
   const std::vector<std::size_t> degree = test::centerline_degrees(truth);
   double worst = 0.0;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "geoskel/refine_skeleton.hpp"
+#include "refine/skeleton_runs.hpp"
 
 namespace geoskel {
 namespace {
@@ -64,15 +65,10 @@ Tube capped_tube(bool cap_top, bool cap_bottom, double from, double to, bool roo
 }
 
 std::vector<std::size_t> tips(const Skeleton& s) {
-  std::vector<int> children(s.size(), 0);
-  for (const SkeletonNode& n : s.nodes) {
-    if (n.parent >= 0) ++children[static_cast<std::size_t>(n.parent)];
-  }
+  const std::vector<std::uint32_t> children = child_counts(s);
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const bool leaf = children[i] == 0 && s.nodes[i].parent >= 0;
-    const bool root_end = children[i] == 1 && s.nodes[i].parent < 0;
-    if (leaf || root_end) out.push_back(i);
+    if (detail::is_curve_end(s, i, children[i])) out.push_back(i);
   }
   return out;
 }
