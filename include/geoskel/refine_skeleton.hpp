@@ -30,6 +30,12 @@ std::vector<std::int32_t> prune_spurs(Skeleton& skeleton, double spur_length);
 /// the old-to-new node map, as prune_spurs does.
 std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton);
 
+/// Moves every branch node with a parent to the meeting point of its branches' lines again, as
+/// place_branch_nodes does, without merging or removing any node: for a skeleton whose chains
+/// have moved since (onto the axes of tubes seen from one side, where the barycenters of their
+/// sections lie off the axis and so do the lines through them). Radii stay.
+void reposition_branch_nodes(Skeleton& skeleton);
+
 /// Removes the nodes of closed end caps: at every tip (and at a root with one child), the run
 /// of end nodes whose radius is below `ratio` times the median radius of the next four radii
 /// of the branch. Those sections are the shrinking rings of the cap, past the centre of the cap
@@ -79,12 +85,11 @@ std::vector<std::int32_t> merge_hole_arcs(Skeleton& skeleton, const PointCloud& 
 /// it is a cap's pole, and a node with the run's median radius goes one radius before it, when
 /// that is more than 0.1 r and at most 3 r beyond the tip. Open ends (a cut stem, a vessel's
 /// inlet: the points at the far end form a rim) and tips with fewer than 24 points in the tube
-/// stay. `spacing` > 0 divides the new edge into pieces at most that long (with smoothing).
-/// `vertex_node` is each cloud point's node (-1 for none), as PointLabels::node in the cloud's
+/// stay. `vertex_node` is each cloud point's node (-1 for none), as PointLabels::node in the cloud's
 /// order. Returns the old-to-new node map (new nodes come after the old ones in the old
 /// numbering; parents stay first).
 std::vector<std::int32_t> extend_tips(Skeleton& skeleton, const PointCloud& cloud,
-                                      std::span<const std::int32_t> vertex_node, double spacing);
+                                      std::span<const std::int32_t> vertex_node);
 
 /// Reorders the nodes so that every parent comes before its children (breadth first from the
 /// roots, roots and children in their old order). Returns, per old node, its new index.

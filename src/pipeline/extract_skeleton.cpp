@@ -326,10 +326,7 @@ std::vector<std::int32_t> refine(Skeleton& skeleton, const Params& params) {
   if (params.cap_radius_ratio > 0.0) {
     remap = compose_node_maps(remap, trim_tip_caps(skeleton, params.cap_radius_ratio));
   }
-  remap = compose_node_maps(remap, order_parents_first(skeleton));
-  if (params.smooth_spacing > 0.0)
-    remap = compose_node_maps(remap, smooth_skeleton(skeleton, params.smooth_spacing));
-  return remap;
+  return compose_node_maps(remap, order_parents_first(skeleton));
 }
 
 /// The first root of every component. Points below the first level (and any whose section was
@@ -432,9 +429,17 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
     relabel(merge_hole_arcs(skeleton, cloud, graph, labels.node, labels.level));
     relabel(drop_hole_tips(skeleton, graph, labels.node));
   }
-  if (!arcs.empty()) detail::move_nodes_to_arc_centres(arcs, linked_to_final, skeleton);
+  if (!arcs.empty()) {
+    detail::move_nodes_to_arc_centres(arcs, linked_to_final, skeleton);
+    // The branch nodes were placed from lines through the barycenters; on the chains' axes
+    // their lines meet where the tubes do (one-sided rows: mean 0.32 -> 0.23 r on tree d4 s2).
+    if (params.place_branch_nodes) reposition_branch_nodes(skeleton);
+  }
   // Last, on the final positions: the tips' points are those of their nodes, caps included.
-  if (params.extend_tips) relabel(extend_tips(skeleton, cloud, labels.node, params.smooth_spacing));
+  if (params.extend_tips) relabel(extend_tips(skeleton, cloud, labels.node));
+  // Smoothing comes last, on the nodes' final positions: before the arc centres it kept the
+  // barycenters of tubes seen from one side (tree d4 s2 one-sided with --smooth: 0.54 r).
+  if (params.smooth_spacing > 0.0) relabel(smooth_skeleton(skeleton, params.smooth_spacing));
   clock.done("labels");
   // After refine, so that pruning, branch placement and smoothing only ever see a tree.
   if (params.keep_loops) {

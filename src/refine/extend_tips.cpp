@@ -130,38 +130,26 @@ bool find_tip_end(const Skeleton& skeleton, const TipRun& run, const std::vector
   return is_finite(out.end);
 }
 
-/// Adds the nodes from `tip` to `end`: pieces at most `spacing` long (one piece for 0). A
-/// root's new nodes become its ancestors.
-void add_extension(Skeleton& skeleton, const TipEnd& tip_end, double spacing) {
-  const SkeletonNode tip = skeleton.nodes[tip_end.tip];
-  const double length = distance(tip.position, tip_end.end);
-  const std::size_t pieces =
-      spacing > 0.0
-          ? std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / spacing)))
-          : 1;
-  const bool root = tip.parent < 0;
-  std::int32_t previous = static_cast<std::int32_t>(tip_end.tip);
-  for (std::size_t k = 1; k <= pieces; ++k) {
-    SkeletonNode node;
-    const double t = static_cast<double>(k) / static_cast<double>(pieces);
-    node.position = tip.position + (tip_end.end - tip.position) * t;
-    node.radius = tip_end.radius;
-    node.component = tip.component;
-    const auto index = static_cast<std::int32_t>(skeleton.nodes.size());
-    if (root) {
-      skeleton.nodes[static_cast<std::size_t>(previous)].parent = index;
-    } else {
-      node.parent = previous;
-    }
-    skeleton.nodes.push_back(node);
-    previous = index;
+/// Adds a node at `end`, after `tip`; a root's new node becomes its parent, the new root.
+void add_extension(Skeleton& skeleton, const TipEnd& tip_end) {
+  SkeletonNode& tip = skeleton.nodes[tip_end.tip];
+  SkeletonNode node;
+  node.position = tip_end.end;
+  node.radius = tip_end.radius;
+  node.component = tip.component;
+  const auto index = static_cast<std::int32_t>(skeleton.nodes.size());
+  if (tip.parent < 0) {
+    tip.parent = index;
+  } else {
+    node.parent = static_cast<std::int32_t>(tip_end.tip);
   }
+  skeleton.nodes.push_back(node);
 }
 
 }  // namespace
 
 std::vector<std::int32_t> extend_tips(Skeleton& skeleton, const PointCloud& cloud,
-                                      std::span<const std::int32_t> vertex_node, double spacing) {
+                                      std::span<const std::int32_t> vertex_node) {
   const detail::SkeletonChildren kids(skeleton);
   std::vector<TipRun> runs;
   for (std::size_t i = 0; i < skeleton.size(); ++i) {
@@ -181,7 +169,7 @@ std::vector<std::int32_t> extend_tips(Skeleton& skeleton, const PointCloud& clou
     for (std::size_t i = 0; i < same.size(); ++i) same[i] = static_cast<std::int32_t>(i);
     return same;
   }
-  for (const TipEnd& end : ends) add_extension(skeleton, end, spacing);
+  for (const TipEnd& end : ends) add_extension(skeleton, end);
   // A root's extension comes after its tree's nodes.
   return order_parents_first(skeleton);
 }

@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"
@@ -265,52 +266,83 @@ void drop_children_behind(const Skeleton& skeleton, const detail::SkeletonChildr
   }
 }
 
-/// Moves one branch node to where its branches meet and marks the merged nodes around it. A
-/// split seen late (the usual case) moves back along the parent; one seen early (a child that
-/// points back towards the source is reached from the parent's surface before the fronts pass
-/// the junction, or merged rings whose fitted centres fall short of it) moves forward.
-void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::size_t branch,
-               std::vector<bool>& keep) {
-  const std::vector<ChildFit> children = fit_children(skeleton, kids, branch);
-  if (children.size() < 2) return;
+/// Where the branches of one branch node meet: the least-squares meeting point of its child
+/// branches' lines and its parent's line beyond the merged zone, with what placing it needs.
+struct Junction {
+  Vec3 point;
+  Line parent;
+  double parent_radius = 0.0;
+  std::vector<ChildFit> children;
+  std::vector<std::size_t> chain;  // the parent's run, nearest the branch node first
+};
+
+std::optional<Junction> fit_junction(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
+                                     std::size_t branch) {
+  Junction junction;
+  junction.children = fit_children(skeleton, kids, branch);
+  if (junction.children.size() < 2) return std::nullopt;
   std::vector<Line> lines;
   double arm_radius = 0.0;
   double min_cos = 1.0;
-  for (std::size_t a = 0; a < children.size(); ++a) {
-    lines.push_back(children[a].line);
-    arm_radius = std::max(arm_radius, children[a].radius);
+  for (std::size_t a = 0; a < junction.children.size(); ++a) {
+    const ChildFit& child = junction.children[a];
+    lines.push_back(child.line);
+    arm_radius = std::max(arm_radius, child.radius);
     for (std::size_t b = 0; b < a; ++b) {
-      min_cos = std::min(min_cos, dot(children[a].line.direction, children[b].line.direction));
+      min_cos = std::min(min_cos, dot(child.line.direction, junction.children[b].line.direction));
     }
   }
   // The merged zone reaches about r / sin(theta) before the split, theta half the smallest angle
   // between child branches; the parent is fitted beyond it.
   const double half_angle = 0.5 * std::acos(std::clamp(min_cos, -1.0, 1.0));
   const double crotch = arm_radius / std::max(std::sin(half_angle), 0.2);
-  std::vector<std::size_t> chain;
   std::vector<double> arc;
-  parent_run(skeleton, kids, branch, chain, arc);
-  const std::vector<std::size_t> window = parent_window(skeleton, chain, arc, crotch, arm_radius);
-  Line parent = fit_line(skeleton, window);
-  if (!parent.valid) return;
+  parent_run(skeleton, kids, branch, junction.chain, arc);
+  const std::vector<std::size_t> window =
+      parent_window(skeleton, junction.chain, arc, crotch, arm_radius);
+  junction.parent = fit_line(skeleton, window);
+  if (!junction.parent.valid) return std::nullopt;
   // Towards the branch node along the chain (the window lists the nodes nearest it first).
   const Vec3 towards =
       skeleton.nodes[window.front()].position - skeleton.nodes[window.back()].position;
-  if (dot(parent.direction, towards) < 0) parent.direction = parent.direction * -1.0;
-  lines.push_back(parent);
-  Vec3 junction;
-  if (!meeting_point(lines, junction)) return;
-  if (distance(junction, skeleton.nodes[branch].position) > 2.0 * crotch + arm_radius) return;
-  const double parent_radius = median_radius(skeleton, window);
+  if (dot(junction.parent.direction, towards) < 0)
+    junction.parent.direction = junction.parent.direction * -1.0;
+  lines.push_back(junction.parent);
+  if (!meeting_point(lines, junction.point)) return std::nullopt;
+  if (distance(junction.point, skeleton.nodes[branch].position) > 2.0 * crotch + arm_radius)
+    return std::nullopt;
+  junction.parent_radius = median_radius(skeleton, window);
+  return junction;
+}
+
+/// Moves one branch node to where its branches meet and marks the merged nodes around it. A
+/// split seen late (the usual case) moves back along the parent; one seen early (a child that
+/// points back towards the source is reached from the parent's surface before the fronts pass
+/// the junction, or merged rings whose fitted centres fall short of it) moves forward.
+void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::size_t branch,
+               std::vector<bool>& keep) {
+  const std::optional<Junction> junction = fit_junction(skeleton, kids, branch);
+  if (!junction) return;
   double reach = 0.0;
-  if (dot(skeleton.nodes[branch].position - junction, parent.direction) < 0.0) {
-    reach = early_reach(children, parent, parent_radius);
-    drop_children_behind(skeleton, kids, children, branch, junction, keep);
+  if (dot(skeleton.nodes[branch].position - junction->point, junction->parent.direction) < 0.0) {
+    reach = early_reach(junction->children, junction->parent, junction->parent_radius);
+    drop_children_behind(skeleton, kids, junction->children, branch, junction->point, keep);
   }
-  const std::size_t first_kept = drop_merged_parent_nodes(skeleton, branch, chain, junction, parent,
-                                                          parent_radius, reach, keep);
-  skeleton.nodes[branch].position = junction;
+  const std::size_t first_kept =
+      drop_merged_parent_nodes(skeleton, branch, junction->chain, junction->point,
+                               junction->parent, junction->parent_radius, reach, keep);
+  skeleton.nodes[branch].position = junction->point;
   if (first_kept != branch) skeleton.nodes[branch].radius = skeleton.nodes[first_kept].radius;
+}
+
+/// The branch nodes with a parent, in node order.
+std::vector<std::size_t> inner_branch_nodes(const Skeleton& skeleton,
+                                            const detail::SkeletonChildren& kids) {
+  std::vector<std::size_t> branches;
+  for (std::size_t b = 0; b < skeleton.size(); ++b) {
+    if (kids.count(b) >= 2 && skeleton.nodes[b].parent >= 0) branches.push_back(b);
+  }
+  return branches;
 }
 
 }  // namespace
@@ -320,14 +352,21 @@ std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton) {
       keep_nodes(skeleton, collapse_cascades(skeleton, kCascadeFactor));
   std::vector<bool> keep(skeleton.size(), true);
   const detail::SkeletonChildren kids(skeleton);
-  for (std::size_t b = 0; b < skeleton.size(); ++b) {
-    if (kids.count(b) >= 2 && skeleton.nodes[b].parent >= 0) place_one(skeleton, kids, b, keep);
-  }
+  for (const std::size_t b : inner_branch_nodes(skeleton, kids)) place_one(skeleton, kids, b, keep);
   remap = compose_node_maps(remap, keep_nodes(skeleton, keep));
   // Placed junctions can come closer than the raw splits were (two splits of one junction seen
   // from different sides of a merged zone).
   return compose_node_maps(remap,
                            keep_nodes(skeleton, collapse_cascades(skeleton, kCascadeFactor)));
+}
+
+
+void reposition_branch_nodes(Skeleton& skeleton) {
+  const detail::SkeletonChildren kids(skeleton);
+  for (const std::size_t b : inner_branch_nodes(skeleton, kids)) {
+    if (const std::optional<Junction> junction = fit_junction(skeleton, kids, b))
+      skeleton.nodes[b].position = junction->point;
+  }
 }
 
 }  // namespace geoskel

@@ -80,7 +80,7 @@ void expect_parents_first(const Skeleton& s) {
 TEST(ExtendTips, ClosedTipReachesTheCentreOfItsCap) {
   Tube t = capped_tube(true, false, 0.0, 8.0, false);
   const std::size_t before = t.skeleton.size();
-  const std::vector<std::int32_t> map = extend_tips(t.skeleton, t.cloud, t.vertex_node, 0.0);
+  const std::vector<std::int32_t> map = extend_tips(t.skeleton, t.cloud, t.vertex_node);
   ASSERT_EQ(t.skeleton.size(), before + 1);
   ASSERT_EQ(map.size(), before + 1);
   expect_parents_first(t.skeleton);
@@ -100,7 +100,7 @@ TEST(ExtendTips, OpenEndsStay) {
   for (const double slant : {0.0, 1.0}) {
     Tube t = capped_tube(false, false, 2.0, 8.0, false, slant);
     const Skeleton before = t.skeleton;
-    extend_tips(t.skeleton, t.cloud, t.vertex_node, 0.0);
+    extend_tips(t.skeleton, t.cloud, t.vertex_node);
     ASSERT_EQ(t.skeleton.size(), before.size());
     for (std::size_t i = 0; i < before.size(); ++i)
       EXPECT_EQ(t.skeleton.nodes[i].position, before.nodes[i].position);
@@ -112,7 +112,7 @@ TEST(ExtendTips, ARootEndGetsANewRootBeforeIt) {
   // closed.
   Tube t = capped_tube(true, true, 2.0, 8.0, true);
   const std::size_t before = t.skeleton.size();
-  const std::vector<std::int32_t> map = extend_tips(t.skeleton, t.cloud, t.vertex_node, 0.0);
+  const std::vector<std::int32_t> map = extend_tips(t.skeleton, t.cloud, t.vertex_node);
   ASSERT_EQ(t.skeleton.size(), before + 2);
   expect_parents_first(t.skeleton);
   // The old nodes keep their places under the map.
@@ -127,31 +127,18 @@ TEST(ExtendTips, ARootEndGetsANewRootBeforeIt) {
   EXPECT_NEAR(t.skeleton.nodes[ends[1]].position.z, 0.0, 0.1);
 }
 
-TEST(ExtendTips, SpacingDividesTheNewEdge) {
-  Tube t = capped_tube(true, false, 0.0, 8.0, false);
-  const std::size_t before = t.skeleton.size();
-  extend_tips(t.skeleton, t.cloud, t.vertex_node, 0.5);
-  ASSERT_EQ(t.skeleton.size(), before + 4);  // 2 units in pieces of at most 0.5
-  expect_parents_first(t.skeleton);
-  for (std::size_t i = before; i < t.skeleton.size(); ++i) {
-    const SkeletonNode& n = t.skeleton.nodes[i];
-    const SkeletonNode& parent = t.skeleton.nodes[static_cast<std::size_t>(n.parent)];
-    EXPECT_LE(distance(n.position, parent.position), 0.5 + 1e-9);
-  }
-}
-
 TEST(ExtendTips, ATipAtItsCapsCentreOrWithoutPointsStays) {
   Tube at_centre = capped_tube(true, false, 0.0, 10.0, false);
   const std::size_t count = at_centre.skeleton.size();
-  extend_tips(at_centre.skeleton, at_centre.cloud, at_centre.vertex_node, 0.0);
+  extend_tips(at_centre.skeleton, at_centre.cloud, at_centre.vertex_node);
   EXPECT_EQ(at_centre.skeleton.size(), count);
 
   Tube unlabelled = capped_tube(true, false, 0.0, 8.0, false);
   for (std::int32_t& node : unlabelled.vertex_node) node = -1;
-  extend_tips(unlabelled.skeleton, unlabelled.cloud, unlabelled.vertex_node, 0.0);
+  extend_tips(unlabelled.skeleton, unlabelled.cloud, unlabelled.vertex_node);
   EXPECT_EQ(unlabelled.skeleton.size(), count - 8);  // the chain from 2 to 8, not to 10
   Skeleton empty;
-  EXPECT_TRUE(extend_tips(empty, unlabelled.cloud, {}, 0.0).empty());
+  EXPECT_TRUE(extend_tips(empty, unlabelled.cloud, {}).empty());
 }
 
 }  // namespace

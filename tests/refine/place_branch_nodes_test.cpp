@@ -189,5 +189,56 @@ TEST(PlaceBranchNodes, CloseCascadeBecomesOneBranchNode) {
   EXPECT_EQ(count_endpoints(s), 4u);
 }
 
+/// A Y of radius 1 without a merged zone: the stem runs up the z axis to the junction at the
+/// origin, the arms leave it at +-45 degrees, and the branch node sits where barycenters off the
+/// axes put it: the chains were moved onto the axes after it was placed.
+Skeleton y_with_branch_node_at(Vec3 branch) {
+  Skeleton s;
+  std::int32_t at = append_node(s, -1, {0, 0, -8}, 1.0);
+  at = append_run(s, at, {0, 0, -8}, {0, 0, 1}, 0.25, 31, 1.0);  // up to z = -0.25
+  at = append_node(s, at, branch, 1.2);
+  const double c = std::cos(kPi / 4);
+  for (const double side : {-1.0, 1.0}) append_run(s, at, {}, {side * c, 0, c}, 0.25, 24, 1.0);
+  return s;
+}
+
+TEST(RepositionBranchNodes, MovesTheBranchNodeOntoTheMeetingOfTheAxes) {
+  Skeleton s = y_with_branch_node_at({0.6, 0.4, 0.3});
+  const Skeleton before = s;
+  reposition_branch_nodes(s);
+  const std::vector<std::size_t> branches = branch_nodes(s);
+  ASSERT_EQ(branches.size(), 1u);
+  EXPECT_LT(norm(s.nodes[branches[0]].position), 0.05) << describe(s.nodes[branches[0]].position);
+  // Nothing else changes: no node merged or dropped, the other nodes and every radius stay.
+  ASSERT_EQ(s.size(), before.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_EQ(s.nodes[i].parent, before.nodes[i].parent);
+    EXPECT_EQ(s.nodes[i].radius, before.nodes[i].radius);
+    if (i != branches[0]) {
+      EXPECT_EQ(s.nodes[i].position, before.nodes[i].position);
+    }
+  }
+}
+
+TEST(RepositionBranchNodes, LeavesABranchNodeOnTheJunctionWhereItIs) {
+  Skeleton s = y_with_branch_node_at({0, 0, 0});
+  reposition_branch_nodes(s);
+  EXPECT_LT(norm(s.nodes[branch_nodes(s)[0]].position), 1e-9);
+}
+
+TEST(RepositionBranchNodes, LeavesRootsAndSkeletonsWithoutBranchesAlone) {
+  // A root with two children has no parent branch to meet: it stays, as in place_branch_nodes.
+  Skeleton s;
+  const std::int32_t root = append_node(s, -1, {0.5, 0, 0}, 1.0);
+  append_run(s, root, {}, {1, 0, 0}, 0.25, 12, 1.0);
+  append_run(s, root, {}, {0, 1, 0}, 0.25, 12, 1.0);
+  const Skeleton before = s;
+  reposition_branch_nodes(s);
+  EXPECT_EQ(s.nodes[0].position, before.nodes[0].position);
+  Skeleton empty;
+  reposition_branch_nodes(empty);
+  EXPECT_EQ(empty.size(), 0u);
+}
+
 }  // namespace
 }  // namespace geoskel
