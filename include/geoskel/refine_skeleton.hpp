@@ -33,8 +33,10 @@ std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton);
 /// Moves every branch node with a parent to the meeting point of its branches' lines again, as
 /// place_branch_nodes does, without merging or removing any node: for a skeleton whose chains
 /// have moved since (onto the axes of tubes seen from one side, where the barycenters of their
-/// sections lie off the axis and so do the lines through them). Radii stay.
-void reposition_branch_nodes(Skeleton& skeleton);
+/// sections lie off the axis and so do the lines through them). Only branch nodes with a line
+/// fitted through at least one node flagged in `moved` (indexed like the nodes; missing entries
+/// are false) move. Radii stay.
+void reposition_branch_nodes(Skeleton& skeleton, const std::vector<bool>& moved);
 
 /// Removes the nodes of closed end caps: at every tip (and at a root with one child), the run
 /// of end nodes whose radius is below `ratio` times the median radius of the next four radii

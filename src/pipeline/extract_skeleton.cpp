@@ -430,10 +430,11 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
     relabel(drop_hole_tips(skeleton, graph, labels.node));
   }
   if (!arcs.empty()) {
-    detail::move_nodes_to_arc_centres(arcs, linked_to_final, skeleton);
+    const std::vector<bool> moved =
+        detail::move_nodes_to_arc_centres(arcs, linked_to_final, skeleton);
     // The branch nodes were placed from lines through the barycenters; on the chains' axes
     // their lines meet where the tubes do (one-sided rows: mean 0.32 -> 0.23 r on tree d4 s2).
-    if (params.place_branch_nodes) reposition_branch_nodes(skeleton);
+    if (params.place_branch_nodes) reposition_branch_nodes(skeleton, moved);
   }
   // Last, on the final positions: the tips' points are those of their nodes, caps included.
   if (params.extend_tips) relabel(extend_tips(skeleton, cloud, labels.node));

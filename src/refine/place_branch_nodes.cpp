@@ -107,6 +107,7 @@ struct ChildFit {
   Line line;
   double radius = 0.0;
   double length = 0.0;
+  std::vector<std::size_t> fitted;  // the nodes the line is fitted through
 };
 
 double run_length(const Skeleton& skeleton, std::size_t branch,
@@ -149,6 +150,7 @@ std::vector<ChildFit> fit_children(const Skeleton& skeleton, const detail::Skele
     fit.length = run_length(skeleton, branch, whole);
     const std::vector<std::size_t> start = leading_nodes(skeleton, whole, 4.0 * fit.radius);
     fit.line = fit_line(skeleton, start);
+    fit.fitted = start;
     if (!fit.line.valid || fit.radius <= 0.0) continue;
     // Orient away from the branch node.
     const Vec3 along =
@@ -273,7 +275,8 @@ struct Junction {
   Line parent;
   double parent_radius = 0.0;
   std::vector<ChildFit> children;
-  std::vector<std::size_t> chain;  // the parent's run, nearest the branch node first
+  std::vector<std::size_t> chain;   // the parent's run, nearest the branch node first
+  std::vector<std::size_t> window;  // the parent's nodes its line is fitted through
 };
 
 std::optional<Junction> fit_junction(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
@@ -298,8 +301,8 @@ std::optional<Junction> fit_junction(const Skeleton& skeleton, const detail::Ske
   const double crotch = arm_radius / std::max(std::sin(half_angle), 0.2);
   std::vector<double> arc;
   parent_run(skeleton, kids, branch, junction.chain, arc);
-  const std::vector<std::size_t> window =
-      parent_window(skeleton, junction.chain, arc, crotch, arm_radius);
+  junction.window = parent_window(skeleton, junction.chain, arc, crotch, arm_radius);
+  const std::vector<std::size_t>& window = junction.window;
   junction.parent = fit_line(skeleton, window);
   if (!junction.parent.valid) return std::nullopt;
   // Towards the branch node along the chain (the window lists the nodes nearest it first).
@@ -335,6 +338,18 @@ void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::si
   if (first_kept != branch) skeleton.nodes[branch].radius = skeleton.nodes[first_kept].radius;
 }
 
+/// Whether any node that a line of the junction is fitted through has moved. Where none has,
+/// a new fit would only say what place_branch_nodes said from the same barycenters, after the
+/// nodes that placing dropped and the steps since (on the sparse TreePointCloud scans, where few
+/// arcs fit, refitting every branch node anyway moved them by noise, up to 0.07 r worse).
+bool fits_a_moved_node(const Junction& junction, const std::vector<bool>& moved) {
+  auto has_moved = [&moved](std::size_t node) { return node < moved.size() && moved[node]; };
+  if (std::any_of(junction.window.begin(), junction.window.end(), has_moved)) return true;
+  return std::any_of(junction.children.begin(), junction.children.end(), [&](const ChildFit& c) {
+    return std::any_of(c.fitted.begin(), c.fitted.end(), has_moved);
+  });
+}
+
 /// The branch nodes with a parent, in node order.
 std::vector<std::size_t> inner_branch_nodes(const Skeleton& skeleton,
                                             const detail::SkeletonChildren& kids) {
@@ -361,10 +376,11 @@ std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton) {
 }
 
 
-void reposition_branch_nodes(Skeleton& skeleton) {
+void reposition_branch_nodes(Skeleton& skeleton, const std::vector<bool>& moved) {
   const detail::SkeletonChildren kids(skeleton);
   for (const std::size_t b : inner_branch_nodes(skeleton, kids)) {
-    if (const std::optional<Junction> junction = fit_junction(skeleton, kids, b))
+    const std::optional<Junction> junction = fit_junction(skeleton, kids, b);
+    if (junction && fits_a_moved_node(*junction, moved))
       skeleton.nodes[b].position = junction->point;
   }
 }

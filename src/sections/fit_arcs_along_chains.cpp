@@ -292,8 +292,10 @@ std::vector<ArcCentre> fit_arcs_along_chains(const PointCloud& cloud, const Leve
   return arcs;
 }
 
-void move_nodes_to_arc_centres(const std::vector<ArcCentre>& arcs,
-                               const std::vector<std::int32_t>& remap, Skeleton& skeleton) {
+std::vector<bool> move_nodes_to_arc_centres(const std::vector<ArcCentre>& arcs,
+                                            const std::vector<std::int32_t>& remap,
+                                            Skeleton& skeleton) {
+  std::vector<bool> moved(skeleton.size(), false);
   const std::size_t count = std::min(arcs.size(), remap.size());
   for (std::size_t s = 0; s < count; ++s) {
     if (!arcs[s].valid || remap[s] < 0) continue;
@@ -302,7 +304,9 @@ void move_nodes_to_arc_centres(const std::vector<ArcCentre>& arcs,
     if (node.position != arcs[s].from) continue;
     node.position = arcs[s].centre;
     node.radius = arcs[s].radius;
+    moved[target] = true;
   }
+  return moved;
 }
 
 }  // namespace geoskel::detail

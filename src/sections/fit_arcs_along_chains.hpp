@@ -23,8 +23,9 @@ std::vector<ArcCentre> fit_arcs_along_chains(const PointCloud& cloud, const Leve
 /// Moves each refined node that is still where a valid arc's node was linked (not moved by the
 /// refine stage; it may hold other linked nodes too, such as the pruned spurs mapped onto it)
 /// to the arc's centre, with its radius. `remap` maps linked nodes to refined ones (-1:
-/// removed).
-void move_nodes_to_arc_centres(const std::vector<ArcCentre>& arcs,
-                               const std::vector<std::int32_t>& remap, Skeleton& skeleton);
+/// removed). Returns, per refined node, whether it moved.
+std::vector<bool> move_nodes_to_arc_centres(const std::vector<ArcCentre>& arcs,
+                                            const std::vector<std::int32_t>& remap,
+                                            Skeleton& skeleton);
 
 }  // namespace geoskel::detail

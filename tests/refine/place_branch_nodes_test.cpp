@@ -205,7 +205,7 @@ Skeleton y_with_branch_node_at(Vec3 branch) {
 TEST(RepositionBranchNodes, MovesTheBranchNodeOntoTheMeetingOfTheAxes) {
   Skeleton s = y_with_branch_node_at({0.6, 0.4, 0.3});
   const Skeleton before = s;
-  reposition_branch_nodes(s);
+  reposition_branch_nodes(s, std::vector<bool>(s.size(), true));
   const std::vector<std::size_t> branches = branch_nodes(s);
   ASSERT_EQ(branches.size(), 1u);
   EXPECT_LT(norm(s.nodes[branches[0]].position), 0.05) << describe(s.nodes[branches[0]].position);
@@ -222,8 +222,22 @@ TEST(RepositionBranchNodes, MovesTheBranchNodeOntoTheMeetingOfTheAxes) {
 
 TEST(RepositionBranchNodes, LeavesABranchNodeOnTheJunctionWhereItIs) {
   Skeleton s = y_with_branch_node_at({0, 0, 0});
-  reposition_branch_nodes(s);
+  reposition_branch_nodes(s, std::vector<bool>(s.size(), true));
   EXPECT_LT(norm(s.nodes[branch_nodes(s)[0]].position), 1e-9);
+}
+
+TEST(RepositionBranchNodes, LeavesABranchNodeWhoseBranchesDidNotMove) {
+  // Only the nodes far out on the arms moved: the lines are fitted through the unmoved ones
+  // near the branch node, which would say what place_branch_nodes said from them.
+  Skeleton s = y_with_branch_node_at({0.6, 0.4, 0.3});
+  std::vector<bool> moved(s.size(), false);
+  moved[s.size() - 1] = true;
+  reposition_branch_nodes(s, moved);
+  EXPECT_EQ(s.nodes[branch_nodes(s)[0]].position, (Vec3{0.6, 0.4, 0.3}));
+  // Any moved node among those the lines go through lets it move.
+  moved[33] = true;  // the first node of the first arm
+  reposition_branch_nodes(s, moved);
+  EXPECT_LT(norm(s.nodes[branch_nodes(s)[0]].position), 0.05);
 }
 
 TEST(RepositionBranchNodes, LeavesRootsAndSkeletonsWithoutBranchesAlone) {
@@ -233,10 +247,10 @@ TEST(RepositionBranchNodes, LeavesRootsAndSkeletonsWithoutBranchesAlone) {
   append_run(s, root, {}, {1, 0, 0}, 0.25, 12, 1.0);
   append_run(s, root, {}, {0, 1, 0}, 0.25, 12, 1.0);
   const Skeleton before = s;
-  reposition_branch_nodes(s);
+  reposition_branch_nodes(s, std::vector<bool>(s.size(), true));
   EXPECT_EQ(s.nodes[0].position, before.nodes[0].position);
   Skeleton empty;
-  reposition_branch_nodes(empty);
+  reposition_branch_nodes(empty, {});
   EXPECT_EQ(empty.size(), 0u);
 }
 
