@@ -192,6 +192,25 @@ TEST(ExtractSkeleton, ATubeSeenFromOneSideKeepsItsAxis) {
   EXPECT_GT(plain.mean_distance_r, 0.5) << test::format_score(plain);
 }
 
+TEST(ExtractSkeleton, BranchNodesOfATreeSeenFromOneSideMeetOnTheAxes) {
+  // Branch nodes are placed from lines through the half rings' barycenters, 0.64 r off the
+  // axes; once the chains are on their arcs' axes they are placed again from those. Without
+  // that second placement this tree's junctions were 0.57 r off on average and its mean
+  // distance 0.11 r; with it 0.23 r and 0.05 r.
+  test::RandomTreeOptions tree;
+  tree.depth = 3;
+  test::SampleOptions options;
+  options.point_count = 20000;
+  options.seed = 7;
+  options.view_direction = Vec3{1.0, 0.3, 0.2} / norm(Vec3{1.0, 0.3, 0.2});
+  const auto shape = test::make_synthetic_shape("tree", test::random_tree(tree), options);
+  const test::SkeletonScore score = run_and_score(shape);
+  SCOPED_TRACE(test::format_score(score));
+  EXPECT_EQ(score.branch_nodes, score.truth_branch_nodes);
+  EXPECT_LT(score.branch_position_error_r, 0.35);
+  EXPECT_LT(score.mean_distance_r, 0.08);
+}
+
 TEST(ExtractSkeleton, SeparateCloudsGiveOneTreeEach) {
   const auto a = sampled("a", test::cylinder(8.0, 1.0), 6000, 1);
   const auto b = sampled("b", test::cylinder(8.0, 1.0), 6000, 2);

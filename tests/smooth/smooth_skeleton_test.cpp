@@ -118,5 +118,21 @@ TEST(SmoothSkeleton, ExtractWithSmoothingStaysOnTheAxisOfANoisyY) {
     EXPECT_LT(node, static_cast<std::int32_t>(smooth.skeleton.size()));
 }
 
+TEST(SmoothSkeleton, ExtractWithSmoothingKeepsTheAxisOfATubeSeenFromOneSide) {
+  // The nodes move onto the axes of their arcs before the branches are smoothed; smoothing
+  // the barycenters of the half rings instead left the skeleton 0.17 r off the axis.
+  test::SampleOptions sample;
+  sample.point_count = 20000;
+  sample.view_direction = {1.0, 0.3, 0.2};
+  const test::Centerline truth = test::cylinder(10.0, 1.0);
+  const PointCloud cloud = test::sample_tube_surface(truth, sample);
+  Params params;
+  params.smooth_spacing = 0.25;
+  const test::SkeletonScore score =
+      test::score_skeleton(extract_skeleton(cloud, params).skeleton, truth);
+  EXPECT_LT(score.mean_distance_r, 0.05) << test::format_score(score);
+  EXPECT_EQ(score.endpoints, 2u);
+}
+
 }  // namespace
 }  // namespace geoskel
