@@ -1,5 +1,5 @@
 // quality_benchmark [--quick] [--default-only] [--presets] [--only TEXT] [--real-only]
-//                   [--markdown FILE] [--dump FOLDER] [DATA_FOLDER]
+//                   [--seed BASE] [--markdown FILE] [--dump FOLDER] [DATA_FOLDER]
 //
 // Skeleton quality of geoskel's default against the paper's method (and, with --presets, the
 // three presets of presets.hpp): the seeded synthetic suite
@@ -8,10 +8,14 @@
 // (default ../shared/data; skipped with a message where absent). Prints facts; the exit status
 // is 0 whatever the scores (2 for a wrong command line). --dump writes each synthetic case run
 // as FOLDER/<shape>_<condition>.xyz and its truth as .swc, to rerun it with the CLI and score
-// it with `geoskel eval`.
+// it with `geoskel eval`. --seed resamples every case from other seeds (case k gets BASE + k;
+// the suite's tables use 1000): the shapes stay, the points change, so that a change can be
+// checked against more than the one sample of each case that the tables show.
 
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -39,6 +43,7 @@ struct Options {
   std::string markdown;
   std::string dump;  // folder for the synthetic cases' clouds and truths; empty: none
   std::string data = GEOSKEL_SHARED_DATA_DIR;
+  std::uint64_t seed = 1000;  // case k (from 1) samples with seed + k
 };
 
 bool parse(int argc, char** argv, Options& options) {
@@ -58,6 +63,10 @@ bool parse(int argc, char** argv, Options& options) {
       options.markdown = argv[++i];
     } else if (arg == "--dump" && i + 1 < argc) {
       options.dump = argv[++i];
+    } else if (arg == "--seed" && i + 1 < argc) {
+      char* end = nullptr;
+      options.seed = std::strtoull(argv[++i], &end, 10);
+      if (end == argv[i] || *end != '\0') return false;
     } else if (!arg.empty() && arg[0] != '-') {
       options.data = arg;
     } else {
@@ -94,12 +103,13 @@ void dump_case(const SyntheticCase& c, const geoskel::Skeleton& truth, const std
 
 /// Every case of the suite under every configuration; progress on stderr.
 std::vector<std::vector<CaseScore>> run_suite(const std::vector<Configuration>& configs, bool quick,
-                                              const std::string& only, const std::string& dump) {
+                                              const std::string& only, const std::string& dump,
+                                              std::uint64_t base_seed) {
   std::vector<std::vector<CaseScore>> scores(configs.size());
   const auto shapes = suite_shapes(quick);
   const auto conditions = suite_conditions(quick);
   const std::size_t total = shapes.size() * conditions.size();
-  std::uint64_t seed = 1000;
+  std::uint64_t seed = base_seed;
   for (const auto& shape : shapes) {
     for (const auto& condition : conditions) {
       ++seed;  // before the filter, so that a case has the same seed in every run
@@ -108,7 +118,7 @@ std::vector<std::vector<CaseScore>> run_suite(const std::vector<Configuration>& 
       const SyntheticCase c = make_case(shape, condition, quick, seed);
       const geoskel::Skeleton truth = geoskel::test::to_skeleton(c.truth);
       if (!dump.empty()) dump_case(c, truth, dump);
-      std::fprintf(stderr, "[%zu/%zu] %s / %s:", static_cast<std::size_t>(seed - 1000), total,
+      std::fprintf(stderr, "[%zu/%zu] %s / %s:", static_cast<std::size_t>(seed - base_seed), total,
                    c.shape.c_str(), c.condition.c_str());
       for (std::size_t k = 0; k < configs.size(); ++k) {
         const TimedSkeleton run = extract_timed(c.cloud, configs[k].params);
@@ -155,7 +165,7 @@ int main(int argc, char** argv) {
   Options options;
   if (!parse(argc, argv, options)) {
     std::cerr << "usage: quality_benchmark [--quick] [--default-only] [--presets] [--only TEXT] "
-                 "[--real-only] [--markdown FILE] [--dump FOLDER] [DATA_FOLDER]\n";
+                 "[--real-only] [--seed BASE] [--markdown FILE] [--dump FOLDER] [DATA_FOLDER]\n";
     return 2;
   }
   auto configs = configurations();
@@ -168,7 +178,7 @@ int main(int argc, char** argv) {
 
   std::vector<TextTable> tables;
   if (!options.real_only) {
-    const auto scores = run_suite(configs, options.quick, options.only, options.dump);
+    const auto scores = run_suite(configs, options.quick, options.only, options.dump, options.seed);
     tables.push_back(summary_table(names, scores));
     tables.push_back(
         source_invariance_table(branching_shapes(options.quick), configs, options.quick));
