@@ -87,8 +87,8 @@ std::vector<std::int32_t> merge_hole_arcs(Skeleton& skeleton, const PointCloud& 
 /// it is a cap's pole, and a node with the run's median radius goes one radius before it, when
 /// that is more than 0.1 r and at most 3 r beyond the tip. Open ends (a cut stem, a vessel's
 /// inlet: the points at the far end form a rim) and tips with fewer than 24 points in the tube
-/// stay. `vertex_node` is each cloud point's node (-1 for none), as PointLabels::node in the cloud's
-/// order. Returns the old-to-new node map (new nodes come after the old ones in the old
+/// stay. `vertex_node` is each cloud point's node (-1 for none), as PointLabels::node in the
+/// cloud's order. Returns the old-to-new node map (new nodes come after the old ones in the old
 /// numbering; parents stay first).
 std::vector<std::int32_t> extend_tips(Skeleton& skeleton, const PointCloud& cloud,
                                       std::span<const std::int32_t> vertex_node);

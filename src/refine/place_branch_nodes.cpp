@@ -332,8 +332,8 @@ void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::si
     drop_children_behind(skeleton, kids, junction->children, branch, junction->point, keep);
   }
   const std::size_t first_kept =
-      drop_merged_parent_nodes(skeleton, branch, junction->chain, junction->point,
-                               junction->parent, junction->parent_radius, reach, keep);
+      drop_merged_parent_nodes(skeleton, branch, junction->chain, junction->point, junction->parent,
+                               junction->parent_radius, reach, keep);
   skeleton.nodes[branch].position = junction->point;
   if (first_kept != branch) skeleton.nodes[branch].radius = skeleton.nodes[first_kept].radius;
 }
@@ -374,7 +374,6 @@ std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton) {
   return compose_node_maps(remap,
                            keep_nodes(skeleton, collapse_cascades(skeleton, kCascadeFactor)));
 }
-
 
 void reposition_branch_nodes(Skeleton& skeleton, const std::vector<bool>& moved) {
   const detail::SkeletonChildren kids(skeleton);
