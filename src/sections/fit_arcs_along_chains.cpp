@@ -54,6 +54,11 @@ constexpr double kTangentSpan = 1.0;
 constexpr int kStretchSteps = 1;
 constexpr double kStretchSpan = 0.5;
 constexpr int kMaxSteps = 32;
+// The section's own ring across a fitted cylinder's axis gives the axis point where its radius
+// is within this share of the cylinder's (ring_across_cylinder). On the suite (against the
+// cylinders' points): the half torus and helix rows 0.004-0.005 r closer, mean of means
+// 0.069 -> 0.068 r; 0.05 gave the same.
+constexpr double kRingAgreement = 0.15;
 // How far along the chain a section without an arc of its own looks each way for arcs to take
 // its axis point from (fill_between_arcs).
 constexpr int kFillSteps = 3;
@@ -154,6 +159,20 @@ void append_fit_points(const PointCloud& cloud, const LevelSets& levels,
     points.push_back(crossing_position(cloud, levels.crossings[crossings[k]]));
 }
 
+/// The axis point of a section whose stretch fits `cylinder`: the centre of the section's own
+/// ring across the cylinder's axis, where that ring is a clean arc of about the cylinder's
+/// radius (within kRingAgreement of it); the cylinder's own point otherwise. The stretch is
+/// straight and its tube may bend: through a stretch of a bent tube a straight cylinder sits a
+/// few hundredths of r off the axis, towards the outside of the bend, while the section's own
+/// points lie on one ring of it.
+Vec3 ring_across_cylinder(const std::vector<Vec3>& own, const Section& section, double spread,
+                          const SectionCylinder& cylinder) {
+  const SectionCircle ring = fit_circle_across(own, section.centroid, spread, cylinder.axis);
+  if (ring.fitted && std::abs(ring.radius - cylinder.radius) <= kRingAgreement * cylinder.radius)
+    return ring.centre;
+  return cylinder.centre;
+}
+
 std::vector<Fit> section_fits(const PointCloud& cloud, const LevelSets& levels,
                               const Sections& sections, const Chains& chains) {
   const std::size_t count = sections.sections.size();
@@ -184,7 +203,8 @@ std::vector<Fit> section_fits(const PointCloud& cloud, const LevelSets& levels,
     const double spread = median_distance(own, section.centroid);
     const SectionCylinder cylinder = fit_section_cylinder(stretch, section.centroid, spread, *axis);
     if (cylinder.fitted) {
-      fit = {true, true, cylinder.centre, cylinder.axis, cylinder.radius};
+      fit = {true, true, ring_across_cylinder(own, section, spread, cylinder), cylinder.axis,
+             cylinder.radius};
       continue;
     }
     // No straight cylinder through the stretch (a tight bend, the last sections before a tip

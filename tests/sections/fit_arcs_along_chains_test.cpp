@@ -29,13 +29,19 @@ struct TubeScene {
   /// the barycenter, the radius the median distance to it.
   void add_section(std::uint32_t level, double z, double radius, double first, double span,
                    std::size_t count) {
+    add_ring_section(level, {0, 0, z}, {1, 0, 0}, {0, 1, 0}, radius, first, span, count);
+  }
+
+  /// The same on the ring of `radius` around `centre` in the plane of the unit vectors u, v.
+  void add_ring_section(std::uint32_t level, Vec3 centre, Vec3 u, Vec3 v, double radius,
+                        double first, double span, std::size_t count) {
     Section section;
     section.level = level;
     section.crossing_count = static_cast<std::uint32_t>(count);
     std::vector<Vec3> points;
     for (std::size_t i = 0; i < count; ++i) {
       const double a = first + span * static_cast<double>(i) / static_cast<double>(count - 1);
-      points.push_back({radius * std::cos(a), radius * std::sin(a), z});
+      points.push_back(centre + u * (radius * std::cos(a)) + v * (radius * std::sin(a)));
     }
     for (const Vec3& p : points) {
       const auto index = static_cast<std::uint32_t>(cloud.points.size());
@@ -52,6 +58,25 @@ struct TubeScene {
                      spread.end());
     section.radius = spread[count / 2];
     sections.sections.push_back(section);
+  }
+
+  /// One arc of 200 degrees per level along a tube of radius 1 bent around the y axis, its axis
+  /// a circle of radius `bend` in the x-z plane, levels 0.2 apart along it.
+  static TubeScene bent_chain(std::uint32_t level_count, double bend) {
+    TubeScene scene;
+    for (std::uint32_t l = 0; l < level_count; ++l) {
+      const Vec3 out = axis_direction_of_bend(l, bend);
+      scene.add_ring_section(l, out * bend, out, {0, 1, 0}, 1.0, -0.3, 200.0 * kPi / 180.0,
+                             kArcPoints);
+    }
+    scene.finish();
+    return scene;
+  }
+
+  /// The outward direction, from the bend's centre, of level l's axis point on bent_chain.
+  static Vec3 axis_direction_of_bend(std::uint32_t l, double bend) {
+    const double angle = 0.2 * l / bend;
+    return {std::cos(angle), 0.0, std::sin(angle)};
   }
 
   /// One arc section per level, radius radius_of(level), linked into a chain, and at level
@@ -108,6 +133,27 @@ TEST(FitArcsAlongChains, ShortArcsOfOneTubeMoveOntoItsAxis) {
     EXPECT_NEAR(arcs[s].radius, 1.0, 1e-9);
     EXPECT_EQ(arcs[s].from, scene.skeleton.nodes[s].position);
   }
+}
+
+TEST(FitArcsAlongChains, OnABentTubeTheAxisPointComesFromTheSectionsOwnRing) {
+  // A tube bent to 4 radii, seen from one side: the straight cylinder through a section and
+  // its neighbours sits off the bent axis (its centres were 0.010 r off); the section's own ring
+  // across that cylinder's axis is on it, but for the chain's ends, whose axis direction comes
+  // from the chain on one side only.
+  constexpr double kBend = 4.0;
+  const TubeScene scene = TubeScene::bent_chain(16, kBend);
+  const std::vector<ArcCentre> arcs =
+      fit_arcs_along_chains(scene.cloud, scene.levels, scene.sections, scene.skeleton);
+  std::size_t valid = 0;
+  for (std::size_t s = 0; s < arcs.size(); ++s) {
+    if (!arcs[s].valid) continue;
+    ++valid;
+    const Vec3 axis_point =
+        TubeScene::axis_direction_of_bend(static_cast<std::uint32_t>(s), kBend) * kBend;
+    const bool end = s < 2 || s + 2 >= arcs.size();
+    EXPECT_LT(distance(arcs[s].centre, axis_point), end ? 0.005 : 1e-6) << "section " << s;
+  }
+  EXPECT_GE(valid, 12u);
 }
 
 TEST(FitArcsAlongChains, FitsThatDisagreeAlongTheChainAreNotTrusted) {
@@ -183,7 +229,8 @@ TEST(MoveNodesToArcCentres, OnlyNodesStillWhereTheyWereLinkedMove) {
   arcs[3] = {true, {1, 0, 2}, {0, 0, 2}, 2.0};  // node 2 is no longer where it was linked
   arcs[4] = {true, {1, 0, 3}, {0, 0, 3}, 2.0};  // removed
   const std::vector<std::int32_t> remap = {0, 1, 1, 2, -1};
-  move_nodes_to_arc_centres(arcs, remap, skeleton);
+  const std::vector<bool> moved = move_nodes_to_arc_centres(arcs, remap, skeleton);
+  EXPECT_EQ(moved, (std::vector<bool>{true, true, false}));
   EXPECT_EQ(skeleton.nodes[0].position, (Vec3{0, 0, 0}));
   EXPECT_EQ(skeleton.nodes[0].radius, 2.0);
   EXPECT_EQ(skeleton.nodes[1].position, (Vec3{0, 0, 1}));
