@@ -35,7 +35,9 @@ std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton);
 /// have moved since (onto the axes of tubes seen from one side, where the barycenters of their
 /// sections lie off the axis and so do the lines through them). Only branch nodes with a line
 /// fitted through at least one node flagged in `moved` (indexed like the nodes; missing entries
-/// are false) move. Radii stay.
+/// are false) move. Then, along each branch leaving a moved branch node, the nodes before the
+/// first flagged one, where that lies within 5 of the branch node's radii, move onto the segment
+/// between the two (merged rings and crotch scraps that no arc put on an axis). Radii stay.
 void reposition_branch_nodes(Skeleton& skeleton, const std::vector<bool>& moved);
 
 /// Removes the nodes of closed end caps: at every tip (and at a root with one child), the run

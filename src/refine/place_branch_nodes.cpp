@@ -350,6 +350,44 @@ bool fits_a_moved_node(const Junction& junction, const std::vector<bool>& moved)
   });
 }
 
+// How far from a re-placed branch node, in its radii along each of its runs, the first node on
+// its arc's axis is looked for (straighten_to_first_moved). On the suite: 2 radii took the mean
+// of means 0.068 -> 0.067 r, 3 to 0.066 r, 5 to 0.065 r, 8 to 0.064 r, but from 8 the sparse
+// TreePointCloud scans, where arcs are few and far apart, lost up to 0.007 r.
+constexpr double kStraightenRadii = 5.0;
+
+/// Moves the nodes of `run` (nodes leaving `branch`, nearest first) that come before its first
+/// moved node onto the segment from the branch node to that node, when that node is within
+/// kStraightenRadii of the branch node's radius along the run. Those nodes are the merged rings,
+/// scraps of the crotch and unfitted arcs between the junction and the first axis point: on a
+/// one-sided tree they stood up to a radius off the axes.
+void straighten_to_first_moved(Skeleton& skeleton, std::size_t branch,
+                               const std::vector<std::size_t>& run,
+                               const std::vector<bool>& moved) {
+  const double limit = kStraightenRadii * skeleton.nodes[branch].radius;
+  double length = 0.0;
+  std::size_t first = run.size();
+  for (std::size_t k = 0; k < run.size(); ++k) {
+    const Vec3& previous = skeleton.nodes[k == 0 ? branch : run[k - 1]].position;
+    length += distance(previous, skeleton.nodes[run[k]].position);
+    if (length > limit) return;
+    if (run[k] < moved.size() && moved[run[k]]) {
+      first = k;
+      break;
+    }
+  }
+  if (first == 0 || first == run.size()) return;
+  const Vec3 from = skeleton.nodes[branch].position;
+  const Vec3 along = skeleton.nodes[run[first]].position - from;
+  const double length_squared = dot(along, along);
+  if (!(length_squared > 0.0)) return;
+  for (std::size_t k = 0; k < first; ++k) {
+    Vec3& position = skeleton.nodes[run[k]].position;
+    const double t = std::clamp(dot(position - from, along) / length_squared, 0.0, 1.0);
+    position = from + along * t;
+  }
+}
+
 /// The branch nodes with a parent, in node order.
 std::vector<std::size_t> inner_branch_nodes(const Skeleton& skeleton,
                                             const detail::SkeletonChildren& kids) {
@@ -377,10 +415,22 @@ std::vector<std::int32_t> place_branch_nodes(Skeleton& skeleton) {
 
 void reposition_branch_nodes(Skeleton& skeleton, const std::vector<bool>& moved) {
   const detail::SkeletonChildren kids(skeleton);
+  std::vector<std::size_t> placed;
   for (const std::size_t b : inner_branch_nodes(skeleton, kids)) {
     const std::optional<Junction> junction = fit_junction(skeleton, kids, b);
-    if (junction && fits_a_moved_node(*junction, moved))
+    if (junction && fits_a_moved_node(*junction, moved)) {
       skeleton.nodes[b].position = junction->point;
+      placed.push_back(b);
+    }
+  }
+  // After every branch node has moved, so that each segment runs between final points.
+  std::vector<std::size_t> chain;
+  std::vector<double> arc;
+  for (const std::size_t b : placed) {
+    for (const std::uint32_t child : kids.of(b))
+      straighten_to_first_moved(skeleton, b, child_run(skeleton, kids, b, child), moved);
+    parent_run(skeleton, kids, b, chain, arc);
+    straighten_to_first_moved(skeleton, b, chain, moved);
   }
 }
 

@@ -240,6 +240,43 @@ TEST(RepositionBranchNodes, LeavesABranchNodeWhoseBranchesDidNotMove) {
   EXPECT_LT(norm(s.nodes[branch_nodes(s)[0]].position), 0.05);
 }
 
+TEST(RepositionBranchNodes, StraightensTheNodesBeforeTheFirstMovedOneOfEachBranch) {
+  // The first three nodes of the first arm are scraps 0.4 r off its axis; its nodes from the
+  // fourth on, and every other node but the branch node, moved onto their axes.
+  Skeleton s = y_with_branch_node_at({0.6, 0.4, 0.3});
+  const std::size_t arm = 33;  // the first arm's first node
+  for (std::size_t k = arm; k < arm + 3; ++k) s.nodes[k].position.y += 0.4;
+  std::vector<bool> moved(s.size(), true);
+  moved[branch_nodes(s)[0]] = false;
+  for (std::size_t k = arm; k < arm + 3; ++k) moved[k] = false;
+  reposition_branch_nodes(s, moved);
+  // The scraps pull the arm's line, and the junction with it, a little off (0.09 r); they end
+  // on the segment from wherever it is to the arm's first node on the axis.
+  const Vec3 junction = s.nodes[branch_nodes(s)[0]].position;
+  EXPECT_LT(norm(junction), 0.15) << describe(junction);
+  const Vec3 first_moved = s.nodes[arm + 3].position;
+  for (std::size_t k = arm; k < arm + 3; ++k) {
+    const Vec3 p = s.nodes[k].position;
+    const Vec3 along = (first_moved - junction) / norm(first_moved - junction);
+    const Vec3 off = p - junction;
+    EXPECT_LT(norm(off - along * dot(off, along)), 1e-9) << describe(p);
+  }
+}
+
+TEST(RepositionBranchNodes, LeavesScrapsFartherThanFiveRadiiFromTheFirstMovedNode) {
+  // The first moved node of the arm lies 6 r along it: too far to say where the axis runs.
+  Skeleton s = y_with_branch_node_at({0, 0, 0});
+  const std::size_t arm = 33;
+  std::vector<bool> moved(s.size(), true);
+  moved[branch_nodes(s)[0]] = false;
+  for (std::size_t k = arm; k < arm + 24; ++k) moved[k] = false;
+  for (std::size_t k = arm; k < arm + 23; ++k) s.nodes[k].position.y += 0.4;
+  const Skeleton before = s;
+  reposition_branch_nodes(s, moved);
+  for (std::size_t k = arm; k < arm + 23; ++k)
+    EXPECT_EQ(s.nodes[k].position, before.nodes[k].position) << k;
+}
+
 TEST(RepositionBranchNodes, LeavesRootsAndSkeletonsWithoutBranchesAlone) {
   // A root with two children has no parent branch to meet: it stays, as in place_branch_nodes.
   Skeleton s;
