@@ -5,7 +5,6 @@
 // ends one radius inside it, at the centre of the hemisphere.
 
 #include <algorithm>
-#include <cmath>
 
 #include "detail/median.hpp"
 #include "geoskel/refine_skeleton.hpp"

@@ -351,31 +351,23 @@ bool fits_a_moved_node(const Junction& junction, const std::vector<bool>& moved)
 }
 
 // How far from a re-placed branch node, in its radii along each of its runs, the first node on
-// its arc's axis is looked for (straighten_to_first_moved). On the suite: 2 radii took the mean
+// its arc's axis is looked for (reposition_branch_nodes). On the suite: 2 radii took the mean
 // of means 0.068 -> 0.067 r, 3 to 0.066 r, 5 to 0.065 r, 8 to 0.064 r, but from 8 the sparse
 // TreePointCloud scans, where arcs are few and far apart, lost up to 0.007 r.
 constexpr double kStraightenRadii = 5.0;
 
-/// Moves the nodes of `run` (nodes leaving `branch`, nearest first) that come before its first
-/// moved node onto the segment from the branch node to that node, when that node is within
-/// kStraightenRadii of the branch node's radius along the run. Those nodes are the merged rings,
-/// scraps of the crotch and unfitted arcs between the junction and the first axis point: on a
-/// one-sided tree they stood up to a radius off the axes.
+/// Moves the nodes of `run` (nodes leaving `branch`, nearest first, within kStraightenRadii of
+/// its radius along the curve) that come before its first moved node onto the segment from the
+/// branch node to that node. Those nodes are the merged rings, scraps of the crotch and unfitted
+/// arcs between the junction and the first axis point: on a one-sided tree they stood up to a
+/// radius off the axes.
 void straighten_to_first_moved(Skeleton& skeleton, std::size_t branch,
                                const std::vector<std::size_t>& run,
                                const std::vector<bool>& moved) {
-  const double limit = kStraightenRadii * skeleton.nodes[branch].radius;
-  double length = 0.0;
-  std::size_t first = run.size();
-  for (std::size_t k = 0; k < run.size(); ++k) {
-    const Vec3& previous = skeleton.nodes[k == 0 ? branch : run[k - 1]].position;
-    length += distance(previous, skeleton.nodes[run[k]].position);
-    if (length > limit) return;
-    if (run[k] < moved.size() && moved[run[k]]) {
-      first = k;
-      break;
-    }
-  }
+  const auto first = static_cast<std::size_t>(
+      std::find_if(run.begin(), run.end(),
+                   [&moved](std::size_t node) { return node < moved.size() && moved[node]; }) -
+      run.begin());
   if (first == 0 || first == run.size()) return;
   const Vec3 from = skeleton.nodes[branch].position;
   const Vec3 along = skeleton.nodes[run[first]].position - from;
@@ -427,9 +419,12 @@ void reposition_branch_nodes(Skeleton& skeleton, const std::vector<bool>& moved)
   std::vector<std::size_t> chain;
   std::vector<double> arc;
   for (const std::size_t b : placed) {
+    const double reach = kStraightenRadii * skeleton.nodes[b].radius;
     for (const std::uint32_t child : kids.of(b))
-      straighten_to_first_moved(skeleton, b, child_run(skeleton, kids, b, child), moved);
+      straighten_to_first_moved(skeleton, b, child_run(skeleton, kids, b, child, reach), moved);
     parent_run(skeleton, kids, b, chain, arc);
+    chain.resize(
+        static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), reach) - arc.begin()));
     straighten_to_first_moved(skeleton, b, chain, moved);
   }
 }
