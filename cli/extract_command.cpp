@@ -275,12 +275,15 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
                   "0 = every point [default: " +
                       std::to_string(Params{}.fit_point_limit) + ", every point with --labels]");
   cmd->add_option("--neighbors", p.neighbor_count,
-                  "n: order of the neighborhood graph; 0 = smallest n from --min-neighbors up "
-                  "that connects it")
+                  "n: order of the neighborhood graph; 0 = --min-neighbors, and the parts that "
+                  "graph leaves apart joined by their shortest edge among the --max-neighbors "
+                  "nearest")
       ->capture_default_str();
-  cmd->add_option("--min-neighbors", p.min_neighbor_count, "Floor for the automatic choice of n")
+  cmd->add_option("--min-neighbors", p.min_neighbor_count, "The automatic n")
       ->capture_default_str();
-  cmd->add_option("--max-neighbors", p.max_neighbor_count, "Cap for the automatic choice of n")
+  cmd->add_option("--max-neighbors", p.max_neighbor_count,
+                  "With the automatic n: how many nearest neighbours are searched for the edges "
+                  "that join its graph's parts")
       ->capture_default_str();
   cmd->add_option("--levels", p.level_count,
                   "k: number of level sets; 0 = d_max / mean edge length (the paper's rule)")

@@ -119,11 +119,13 @@ SourceSpec source_from(py::handle value) {
 
 const std::vector<Keyword>& keywords() {
   static const std::vector<Keyword> table = {
-      member("neighbor_count", "n: order of the neighborhood graph; 0 chooses it",
+      member("neighbor_count",
+             "n: order of the neighborhood graph; 0: min_neighbor_count, its parts joined",
              &Params::neighbor_count),
-      member("min_neighbor_count", "floor of the automatic choice of n",
-             &Params::min_neighbor_count),
-      member("max_neighbor_count", "cap of the automatic choice of n", &Params::max_neighbor_count),
+      member("min_neighbor_count", "the automatic n", &Params::min_neighbor_count),
+      member("max_neighbor_count",
+             "nearest neighbours searched to join the automatic graph's parts",
+             &Params::max_neighbor_count),
       member("level_count", "k: number of level sets; 0 = d_max / mean edge length",
              &Params::level_count),
       member("alpha", "first level at alpha * d_max", &Params::alpha),

@@ -33,10 +33,11 @@ struct NeighborhoodGraph {
   std::size_t edge_count() const { return targets.size() / 2; }
 };
 
-/// Builds N(X, n). With neighbor_count == 0, chooses n: the smallest n from
-/// min_neighbor_count up to max_neighbor_count (both clamped to size - 1) that reaches the
-/// fewest connected components that max_neighbor_count reaches (a cloud that is connected at
-/// the floor gets the floor; one connected only at 14 gets 14). Uses one octree of the points'
+/// Builds N(X, n). With neighbor_count == 0, n is min_neighbor_count (clamped to size - 1), and
+/// the parts that graph leaves apart are joined where the max_neighbor_count nearest of their
+/// points reach across: by the shortest such edges, one per join (a spanning tree of the
+/// parts), so no geodesic inside a part gets shorter. A larger n everywhere would join them
+/// too, but with edges across neighbouring twigs all over the cloud. Uses one octree of the points'
 /// Morton order, queried a leaf at a time in parallel; the result does not depend on the
 /// thread count. Throws Error(kBadGeometry) with fewer
 /// than neighbor_count + 1 points.

@@ -61,16 +61,17 @@ struct Params {
   /// sampled 4x more sparsely than the largest (stray points near only each other) are left
   /// out too, unless this is 1. The largest component is always kept.
   int min_component_points = 0;
-  /// n in the paper: order of the neighborhood graph N(X, n). 0 chooses it: the smallest n
-  /// from min_neighbor_count up that reaches the fewest connected components seen at
-  /// max_neighbor_count.
+  /// n in the paper: order of the neighborhood graph N(X, n). 0: min_neighbor_count, with the
+  /// parts that graph leaves apart joined by their shortest edges among the
+  /// max_neighbor_count nearest neighbours (see build_neighborhood_graph).
   int neighbor_count = 0;
-  /// Floor of the automatic choice of n. The paper's smallest n (5) connects a uniform sample
+  /// The automatic n. The paper's smallest n (5) connects a uniform sample
   /// but leaves its graph distance so jagged that level sets break into arcs; 10 (the paper's
   /// own value for planar scans) gives one section per ring on synthetic tubes from 3k to 300k
   /// points (see README, "Choosing n").
   int min_neighbor_count = 10;
-  /// Cap for the automatic choice of n.
+  /// With the automatic n, how many nearest neighbours of each point are searched for the
+  /// edges that join the graph's parts; parts farther apart than that stay apart.
   int max_neighbor_count = 24;
   /// Graph edges longer than this many times the n-th neighbour distance at either end are
   /// left out (see build_neighborhood_graph): stray points lose their links to the surface.

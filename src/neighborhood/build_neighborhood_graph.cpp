@@ -1,5 +1,5 @@
 // N(X, n) of paper §3 from the nearest-neighbour lists: symmetric, compact CSR; with an
-// automatic choice of n from connectivity.
+// automatic n: the floor, with the parts it leaves apart joined by their shortest edges.
 
 #include <algorithm>
 #include <atomic>
@@ -8,20 +8,17 @@
 #include <optional>
 #include <string>
 
-#include "detail/union_find.hpp"
 #include "geoskel/default_init_allocator.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/neighborhood_graph.hpp"
 #include "neighborhood/bridge_edges.hpp"
+#include "neighborhood/join_components.hpp"
 #include "neighborhood/nearest_neighbor_lists.hpp"
 #include "neighborhood/slice_stack.hpp"
 
 namespace geoskel {
 namespace {
 
-// The first query asks for this many neighbours beyond the floor; only clouds still
-// disconnected then pay for a query at the cap.
-constexpr int kFirstQueryMargin = 2;
 // A planar scan's band spans this share of the bridge between two planes at each end: a
 // bridge climbs at most its length in the geodesic, about half of it on either side of the
 // level between its ends. The whole length made the bands of thin branches, where the planes
@@ -36,34 +33,6 @@ struct ContourBridges {
   double gap_share = 1.0;               ///< of a gap edge's length, the band's half-width
   std::size_t plane_count = 0;          ///< the planes of a planar scan; 0: not one
 };
-
-/// Component counts of the graphs of order first..last, from one set of lists: adding the
-/// neighbours of rank r to a union-find turns the order r-1 graph into the order r graph.
-std::vector<std::size_t> component_counts_by_order(const detail::NearestNeighborLists& lists,
-                                                   const ContourBridges& bridges,
-                                                   std::size_t point_count, int last) {
-  detail::UnionFind sets(point_count);
-  std::size_t components = point_count;
-  for (const auto& [i, j] : bridges.edges) {
-    if (sets.unite(i, j)) --components;
-  }
-  std::vector<std::size_t> counts(static_cast<std::size_t>(last) + 1, point_count);
-  for (int rank = 0; rank < last; ++rank) {
-    for (std::size_t i = 0; i < point_count; ++i) {
-      const std::uint32_t j = lists.indices[i * lists.row_length + static_cast<std::size_t>(rank)];
-      if (sets.unite(static_cast<std::uint32_t>(i), j)) --components;
-    }
-    counts[static_cast<std::size_t>(rank) + 1] = components;
-  }
-  return counts;
-}
-
-int smallest_order_reaching(const std::vector<std::size_t>& counts, int first, std::size_t target) {
-  for (int n = first; n < static_cast<int>(counts.size()); ++n) {
-    if (counts[static_cast<std::size_t>(n)] <= target) return n;
-  }
-  return static_cast<int>(counts.size()) - 1;
-}
 
 /// The n-th neighbour distance of every point, its local sampling distance.
 DefaultInitVector<float> nth_neighbor_distance(const PointCloud& cloud,
@@ -290,11 +259,10 @@ ContourBridges contour_bridges(const PointCloud& cloud, const detail::NearestNei
 
 namespace detail {
 
-/// The orders the automatic choice may take, clamped to what the cloud allows.
+/// The orders the automatic n uses, clamped to what the cloud allows.
 struct OrderRange {
-  int first = 0;        ///< smallest n tried
-  int first_query = 0;  ///< neighbours asked for first
-  int cap = 0;          ///< largest n tried
+  int first = 0;  ///< n, the neighbours asked for first
+  int cap = 0;    ///< neighbours searched for the edges that join the graph's parts
 };
 
 OrderRange order_range(std::size_t count, int neighbor_count, int min_neighbor_count,
@@ -310,19 +278,18 @@ OrderRange order_range(std::size_t count, int neighbor_count, int min_neighbor_c
                   "--neighbors " + std::to_string(neighbor_count) + " needs at least " +
                       std::to_string(neighbor_count + 1) + " points, got " + std::to_string(count));
     }
-    return {neighbor_count, neighbor_count, neighbor_count};
+    return {neighbor_count, neighbor_count};
   }
   OrderRange range;
   range.cap = std::max(1, std::min(max_neighbor_count, largest_possible));
   range.first = std::max(1, std::min(min_neighbor_count, range.cap));
-  range.first_query = std::min(range.first + kFirstQueryMargin, range.cap);
   return range;
 }
 
 std::size_t first_query_size(std::size_t count, int neighbor_count, int min_neighbor_count,
                              int max_neighbor_count) {
   return static_cast<std::size_t>(
-      order_range(count, neighbor_count, min_neighbor_count, max_neighbor_count).first_query);
+      order_range(count, neighbor_count, min_neighbor_count, max_neighbor_count).first);
 }
 
 NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, NearestNeighborLists lists,
@@ -332,8 +299,9 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
   const std::size_t count = cloud.size();
   const OrderRange range =
       order_range(count, neighbor_count, min_neighbor_count, max_neighbor_count);
-  if (lists.row_length < static_cast<std::size_t>(range.first_query)) {
-    lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.first_query));
+  // Only a cloud apart at n pays for a query at the cap (below); the others ask for n only.
+  if (lists.row_length < static_cast<std::size_t>(range.first)) {
+    lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.first));
   }
   const ContourBridges bridges =
       bridge_contours ? contour_bridges(cloud, lists, static_cast<std::size_t>(range.first))
@@ -342,32 +310,33 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
   if (neighbor_count > 0)
     return symmetric_graph(cloud, lists, bridges, neighbor_count, max_edge_ratio);
   // Most clouds are connected at the floor order already, and then n is the floor: its graph
-  // and components settle that without the union-find over every order (0.04 s of a 1M-point
-  // run, one thread), and the components are wanted next anyway. Its cut edges only take
-  // edges away, so where the cut graph is connected the whole one is too.
+  // and components settle that, and the components are wanted next anyway. Its cut edges only
+  // take edges away, so where the cut graph is connected the whole one is too.
   NeighborhoodGraph floor = symmetric_graph(cloud, lists, bridges, range.first, max_edge_ratio);
   GraphComponents floor_components = find_connected_components(floor);
   auto floor_chosen = [&] {
     if (components != nullptr) *components = std::move(floor_components);
     return std::move(floor);
   };
-  if (floor_components.count() <= 1) return floor_chosen();
-  auto counts = component_counts_by_order(lists, bridges, count, range.first_query);
-  int n = smallest_order_reaching(counts, range.first, 1);
-  if (counts[static_cast<std::size_t>(n)] > 1 && range.first_query < range.cap) {
-    if (lists.row_length < static_cast<std::size_t>(range.cap)) {
-      lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.cap));
-    }
-    counts = component_counts_by_order(lists, bridges, count, range.cap);
-    n = smallest_order_reaching(counts, range.first, counts.back());
-  } else if (counts[static_cast<std::size_t>(n)] > 1) {
-    n = smallest_order_reaching(counts, range.first, counts.back());
+  if (floor_components.count() <= 1 || range.cap <= range.first) return floor_chosen();
+  // Apart at the floor: the parts that the cap's neighbours reach are joined by their shortest
+  // edges, and n stays the floor. Raising n until they joined (as before) added the longer
+  // edges everywhere, across neighbouring twigs: on the aRchi TLS tree n went to 22 and the
+  // coverage of its reference fell to 41 % (61 % at the floor with the joins).
+  if (lists.row_length < static_cast<std::size_t>(range.cap)) {
+    lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.cap));
   }
-  // A longer query leaves the first ranks as they were (ties go to the smaller index), so the
-  // floor's graph stands: a cloud of several parts (a stray clump) mostly stays at the floor.
-  if (n == range.first) return floor_chosen();
-  floor = {};  // its memory, for the graph of order n
-  return symmetric_graph(cloud, lists, bridges, n, max_edge_ratio);
+  const std::vector<detail::Edge> joins = detail::join_components(cloud, lists, floor_components);
+  if (joins.empty()) return floor_chosen();
+  ContourBridges joined = bridges;
+  joined.edges.clear();
+  std::merge(bridges.edges.begin(), bridges.edges.end(), joins.begin(), joins.end(),
+             std::back_inserter(joined.edges));
+  joined.edges.erase(std::unique(joined.edges.begin(), joined.edges.end()), joined.edges.end());
+  floor = {};  // its memory, for the joined graph
+  NeighborhoodGraph graph = symmetric_graph(cloud, lists, joined, range.first, max_edge_ratio);
+  if (components != nullptr) *components = find_connected_components(graph);
+  return graph;
 }
 
 }  // namespace detail

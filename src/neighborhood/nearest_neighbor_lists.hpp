@@ -51,8 +51,8 @@ std::size_t first_query_size(std::size_t count, int neighbor_count, int min_neig
                              int max_neighbor_count);
 
 /// build_neighborhood_graph on lists already found (of any row length; it asks for more when
-/// the choice of n needs them). Where the automatic choice of n found the graph's components
-/// on the way, they are moved into *components (when given); otherwise it is left as it was.
+/// the joins of the automatic n need them). With the automatic n, the graph's components are
+/// moved into *components (when given); with a given n it is left as it was.
 NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, NearestNeighborLists lists,
                                                 int neighbor_count, int min_neighbor_count,
                                                 int max_neighbor_count, double max_edge_ratio,

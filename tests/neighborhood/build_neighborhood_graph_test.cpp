@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
 #include "geoskel/error.hpp"
+#include "geoskel/geodesic_field.hpp"
 #include "geoskel/neighborhood_graph.hpp"
 #include "neighborhood/nearest_neighbor_lists.hpp"
 
@@ -73,28 +75,92 @@ TEST(BuildNeighborhoodGraph, EqualsBruteForceAndIsSymmetric) {
   }
 }
 
-TEST(BuildNeighborhoodGraph, AutomaticChoiceIsSmallestConnectingOrder) {
-  const PointCloud cloud = random_cloud(2000, 3);
-  const NeighborhoodGraph g = build_neighborhood_graph(cloud, 0, 5, 24);
-  EXPECT_GE(g.neighbor_count, 5);
-  EXPECT_EQ(find_connected_components(g).count(), 1u);
-  if (g.neighbor_count > 5) {
-    const NeighborhoodGraph smaller = build_neighborhood_graph(cloud, g.neighbor_count - 1, 5, 24);
-    EXPECT_GT(find_connected_components(smaller).count(), 1u);
+/// Every edge of `g` as a sorted pair.
+std::set<std::pair<std::uint32_t, std::uint32_t>> edge_set(const NeighborhoodGraph& g) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (std::uint32_t i = 0; i + 1 < g.offsets.size(); ++i) {
+    for (std::uint32_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e) {
+      edges.insert({std::min(i, g.targets[e]), std::max(i, g.targets[e])});
+    }
   }
+  return edges;
+}
+
+/// Two clusters of 300 random points in unit cubes, the second moved by `offset`.
+PointCloud two_clusters(const Vec3& offset) {
+  PointCloud cloud = random_cloud(300, 1);
+  for (const Vec3& p : random_cloud(300, 2).points) cloud.points.push_back(p + offset);
+  return cloud;
+}
+
+TEST(BuildNeighborhoodGraph, AutomaticChoiceKeepsTheFloorAndJoinsItsParts) {
+  // Sparse enough that the floor order (2) leaves the cloud in pieces.
+  const PointCloud cloud = random_cloud(2000, 3);
+  const NeighborhoodGraph floor = build_neighborhood_graph(cloud, 2, 2, 24);
+  const std::size_t parts = find_connected_components(floor).count();
+  ASSERT_GT(parts, 1u) << "the floor must leave this cloud apart";
+  const NeighborhoodGraph g = build_neighborhood_graph(cloud, 0, 2, 24);
+  EXPECT_EQ(g.neighbor_count, 2);
+  EXPECT_EQ(find_connected_components(g).count(), 1u);
+  // The floor's edges, and one more per part joined: a spanning tree of the parts.
+  const auto floor_edges = edge_set(floor);
+  const auto joined_edges = edge_set(g);
+  EXPECT_TRUE(std::includes(joined_edges.begin(), joined_edges.end(), floor_edges.begin(),
+                            floor_edges.end()));
+  EXPECT_EQ(joined_edges.size(), floor_edges.size() + parts - 1);
+}
+
+// Two clusters 0.3 apart: each connected at n = 6, apart from the other, within reach of 40.
+const Vec3 kNearOffset{1.3, 0, 0};
+
+TEST(BuildNeighborhoodGraph, TheJoinIsTheShortestEdgeBetweenTheParts) {
+  const PointCloud cloud = two_clusters(kNearOffset);
+  const NeighborhoodGraph floor = build_neighborhood_graph(cloud, 6, 6, 40);
+  ASSERT_EQ(find_connected_components(floor).count(), 2u);
+  const NeighborhoodGraph g = build_neighborhood_graph(cloud, 0, 6, 40);
+  EXPECT_EQ(g.neighbor_count, 6);
+  double shortest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < 300; ++i) {
+    for (std::size_t j = 300; j < 600; ++j) {
+      shortest = std::min(shortest, distance(cloud.points[i], cloud.points[j]));
+    }
+  }
+  std::size_t across = 0;
+  for (std::uint32_t i = 0; i < 300; ++i) {
+    for (std::uint32_t e = g.offsets[i]; e < g.offsets[i + 1]; ++e) {
+      if (g.targets[e] < 300) continue;
+      ++across;
+      EXPECT_NEAR(g.lengths[e], shortest, 1e-6);
+    }
+  }
+  EXPECT_EQ(across, 1u);
+}
+
+TEST(BuildNeighborhoodGraph, JoinsLeaveTheGeodesicsInsideAPartAsTheyWere) {
+  const PointCloud cloud = two_clusters(kNearOffset);
+  const GeodesicField apart =
+      compute_geodesic_field(build_neighborhood_graph(cloud, 6, 6, 40), {0});
+  const GeodesicField joined =
+      compute_geodesic_field(build_neighborhood_graph(cloud, 0, 6, 40), {0});
+  for (std::size_t v = 0; v < 300; ++v) {
+    if (std::isfinite(apart.distance[v])) {
+      EXPECT_EQ(joined.distance[v], apart.distance[v]) << v;
+    }
+  }
+  std::size_t reached = 0;
+  for (std::size_t v = 300; v < 600; ++v) reached += std::isfinite(joined.distance[v]) ? 1 : 0;
+  EXPECT_EQ(reached, 300u);  // the other cluster is reached through the join
 }
 
 TEST(BuildNeighborhoodGraph, SeparatedClustersStaySeparateAtTheCap) {
-  PointCloud a = random_cloud(300, 1);
-  const PointCloud b = random_cloud(300, 2);
-  for (const Vec3& p : b.points) a.points.push_back(p + Vec3{100, 0, 0});
-  const NeighborhoodGraph g = build_neighborhood_graph(a, 0, 5, 12);
+  const PointCloud cloud = two_clusters({100, 0, 0});
+  const NeighborhoodGraph g = build_neighborhood_graph(cloud, 0, 5, 12);
   const GraphComponents components = find_connected_components(g);
   EXPECT_EQ(components.count(), 2u);
   EXPECT_EQ(components.label[0], 0u);
   EXPECT_EQ(components.label[300], 1u);
   EXPECT_EQ(components.size[0], 300u);
-  EXPECT_LT(g.neighbor_count, 12);  // the smallest n that reaches two components
+  EXPECT_EQ(g.neighbor_count, 5);
 }
 
 TEST(BuildNeighborhoodGraph, TooFewPointsIsAnError) {
@@ -114,18 +180,16 @@ TEST(BuildNeighborhoodGraph, DuplicatePointsGiveZeroLengthEdges) {
 }
 
 /// build_neighborhood_graph_from with the components asked for: the same graph as without, and
-/// the components, when given, those of the graph.
-void expect_graph_and_components_agree(const PointCloud& cloud, int floor, int cap,
-                                       bool components_expected) {
+/// the components those of the graph.
+void expect_graph_and_components_agree(const PointCloud& cloud, int floor, int cap) {
   GraphComponents components;
   const NeighborhoodGraph g = detail::build_neighborhood_graph_from(
       cloud, detail::find_nearest_neighbors(cloud, 1), 0, floor, cap, 3.0, true, &components);
-  const NeighborhoodGraph plain = build_neighborhood_graph(cloud, 0, floor, cap);
+  const NeighborhoodGraph plain = build_neighborhood_graph(cloud, 0, floor, cap, 3.0, true);
   EXPECT_EQ(g.neighbor_count, plain.neighbor_count);
   EXPECT_EQ(g.offsets, plain.offsets);
   EXPECT_EQ(g.targets, plain.targets);
-  EXPECT_EQ(components.count() > 0, components_expected);
-  if (components.count() == 0) return;
+  ASSERT_GT(components.count(), 0u);
   const GraphComponents found = find_connected_components(g);
   EXPECT_EQ(components.label, found.label);
   EXPECT_EQ(components.size, found.size);
@@ -133,21 +197,15 @@ void expect_graph_and_components_agree(const PointCloud& cloud, int floor, int c
 
 TEST(BuildNeighborhoodGraph, TheComponentsFoundWhileChoosingNAreTheGraphs) {
   // Connected at the floor: the floor's graph and its components are kept.
-  expect_graph_and_components_agree(random_cloud(2000, 3), 10, 24, true);
-  // Apart at every order, n stays at the floor: kept too, also after the query up to the cap
-  // (24) that shows no order joins them, and without it (12, the first query's length).
-  PointCloud apart = random_cloud(300, 1);
-  for (const Vec3& p : random_cloud(300, 2).points) apart.points.push_back(p + Vec3{100, 0, 0});
-  expect_graph_and_components_agree(apart, 10, 24, true);
-  expect_graph_and_components_agree(apart, 10, 12, true);
-  // Joined only above the floor (two clusters a little apart): another graph, found without.
-  PointCloud near = random_cloud(300, 1);
-  for (const Vec3& p : random_cloud(300, 2).points) near.points.push_back(p + Vec3{1.12, 0, 0});
-  GraphComponents unused;
-  const NeighborhoodGraph g = detail::build_neighborhood_graph_from(
-      near, detail::find_nearest_neighbors(near, 1), 0, 2, 40, 3.0, true, &unused);
-  ASSERT_GT(g.neighbor_count, 2) << "the clusters must join above the floor for this case";
-  expect_graph_and_components_agree(near, 2, 40, false);
+  expect_graph_and_components_agree(random_cloud(2000, 3), 10, 24);
+  // Apart at every order: kept too, also after the query up to the cap (24) that shows that
+  // nothing joins them, and without it (12, the first query's length).
+  const PointCloud apart = two_clusters({100, 0, 0});
+  expect_graph_and_components_agree(apart, 10, 24);
+  expect_graph_and_components_agree(apart, 10, 12);
+  // Apart at the floor but within the cap's reach: joined, and the components are the joined
+  // graph's.
+  expect_graph_and_components_agree(two_clusters(kNearOffset), 6, 40);
 }
 
 TEST(BuildNeighborhoodGraph, ResultDoesNotDependOnThreadCount) {

@@ -9,6 +9,7 @@
 
 #include "geoskel/error.hpp"
 #include "geoskel/extract_skeleton.hpp"
+#include "geoskel/neighborhood_graph.hpp"
 #include "refine/skeleton_runs.hpp"
 #include "support/centerline_metrics.hpp"
 #include "support/synthetic_shapes.hpp"
@@ -222,6 +223,30 @@ TEST(ExtractSkeleton, SeparateCloudsGiveOneTreeEach) {
   EXPECT_EQ(count_branch_nodes(result.skeleton), 0u);
   EXPECT_EQ(result.components[0].point_count + result.components[1].point_count, both.size());
   EXPECT_GT(result.components[1].node_count, 20u);
+}
+
+TEST(ExtractSkeleton, ACloudApartAtTheFloorOrderIsJoinedWithoutRaisingN) {
+  // A cylinder with a band of its surface missing (a gap in the scan): the 10 nearest
+  // neighbours stay on either side of it, the 24 nearest reach across.
+  auto shape = sampled("cylinder", test::cylinder(10.0, 1.0), 5000);
+  std::erase_if(shape.cloud.points, [](const Vec3& p) { return p.z > 4.8 && p.z < 5.22; });
+  const Params defaults;
+  ASSERT_EQ(find_connected_components(build_neighborhood_graph(shape.cloud, 10, 10, 24)).count(),
+            2u);
+  ASSERT_EQ(find_connected_components(build_neighborhood_graph(shape.cloud, 24, 10, 24)).count(),
+            1u);
+  Result result;
+  const test::SkeletonScore score = run_and_score(shape, &result);
+  SCOPED_TRACE(test::format_score(score));
+  EXPECT_EQ(result.params.neighbor_count, defaults.min_neighbor_count);
+  EXPECT_EQ(result.components.size(), 1u);
+  EXPECT_EQ(count_roots(result.skeleton), 1u);
+  EXPECT_EQ(score.branch_nodes, 0u);
+  EXPECT_EQ(score.endpoints, 2u);
+  // The far side's front starts from the join's end, so its first sections are arcs around
+  // that point: 0.20 r (with n raised to 20, where a few edges reach across, 0.22 r).
+  EXPECT_LT(score.mean_distance_r, 0.25);
+  EXPECT_GT(score.coverage, 0.97);
 }
 
 TEST(ExtractSkeleton, SameOutputForOneAndTwoThreads) {
