@@ -55,8 +55,8 @@ void apply_preset(Params& params, Preset preset) {
       // below (on the suite's trees, mean distance 0.183 -> 0.150 r, radius error 8.5 -> 4.6 %).
       params.source = parse_source("lowest-z");
       // Twigs a few points across sit closer to each other than the n-th neighbour distance
-      // of the trunk: a tighter cut keeps the graph from bridging them (aRchi Tree_1: 1.86 ->
-      // 1.72 r, coverage 43 -> 47 %; neutral on the synthetic trees).
+      // of the trunk: a tighter cut keeps the graph from bridging them (aRchi Tree_1 from its
+      // base: 1.524 -> 1.487 r, coverage 60.9 -> 64.5 %; neutral on the synthetic trees).
       params.max_edge_ratio = 1.5;
       return;
     case Preset::kVessel:
