@@ -199,6 +199,9 @@ void print_summary(const ExtractOptions& options, const PointCloud& cloud, const
        << " branch nodes";
   if (result.params.keep_loops) line << ", " << count_loops(result.skeleton) << " loops";
   if (result.plane_count > 0) line << ", a planar scan of " << result.plane_count << " planes";
+  if (result.join_count > 0) {
+    line << ", " << result.join_count << (result.join_count == 1 ? " gap" : " gaps") << " joined";
+  }
   if (result.components.size() > 1) line << ", " << result.components.size() << " components";
   if (result.outlier_count > 0) line << ", " << result.outlier_count << " outliers left out";
   if (result.dropped_component_count > 0) {

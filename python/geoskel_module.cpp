@@ -102,6 +102,7 @@ ResultObject make_result_object(Result result) {
   object.arrays["dropped_component_points"] = r.dropped_component_points;
   object.arrays["dropped_component_count"] = r.dropped_component_count;
   object.arrays["plane_count"] = r.plane_count;
+  object.arrays["join_count"] = r.join_count;
   object.arrays["fit"] = py::none();
   if (r.has_fit) {
     py::dict fit;
@@ -263,9 +264,9 @@ PYBIND11_MODULE(geoskel, m) {
 
   py::class_<ResultObject> result(m, "Result", "What geoskel.extract returns (see its doc).");
   std::vector<std::string> result_names = kSkeletonNames;
-  for (const char* name :
-       {"labels", "params", "components", "point_count", "mean_edge_length", "outlier_count",
-        "dropped_component_points", "dropped_component_count", "plane_count", "fit", "timings"}) {
+  for (const char* name : {"labels", "params", "components", "point_count", "mean_edge_length",
+                           "outlier_count", "dropped_component_points", "dropped_component_count",
+                           "plane_count", "join_count", "fit", "timings"}) {
     result_names.emplace_back(name);
   }
   bind_array_access(result, result_names);

@@ -28,6 +28,9 @@ struct NeighborhoodGraph {
   /// The number of parallel planes the cloud lies on when it was recognised as a planar scan
   /// (see bridge_contours in build_neighborhood_graph); 0 otherwise.
   std::size_t plane_count = 0;
+  /// With the automatic n: the edges added to join the parts its graph left apart (gaps in
+  /// the scan; see build_neighborhood_graph); 0 when it was connected or n was given.
+  std::size_t join_count = 0;
 
   std::size_t vertex_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t edge_count() const { return targets.size() / 2; }

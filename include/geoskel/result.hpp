@@ -55,6 +55,10 @@ struct Result {
   /// The planes of a planar scan (CT contours) recognised in the cloud, whose contours were
   /// then bridged plane to plane (Params::bridge_contours); 0 when it is not one.
   std::uint32_t plane_count = 0;
+  /// Edges added to join the parts of the cloud that the graph of order n left apart (gaps in
+  /// the scan, bridged at their narrowest; see build_neighborhood_graph); 0 when it was
+  /// connected.
+  std::uint32_t join_count = 0;
   /// How well the skeleton's tubes fit every input point (outliers and left-out points
   /// included); meaningful only when has_fit (Params::compute_fit).
   FitScore fit;

@@ -68,7 +68,8 @@ def test_keywords_reach_the_library_and_come_back_as_used(cylinder):
 
 def test_automatic_choices_are_reported(cylinder):
     result = geoskel.extract(cylinder)
-    assert result.params["neighbor_count"] >= 10  # chosen, not the 0 given
+    assert result.params["neighbor_count"] == 10  # chosen, not the 0 given
+    assert result.join_count == 0  # one piece at n = 10: nothing joined
     assert result.params["level_count"] > 0
     assert geoskel.default_params()["neighbor_count"] == 0
     assert "neighbor_count (int, default 0)" in geoskel.extract.__doc__

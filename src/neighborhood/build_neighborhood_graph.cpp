@@ -335,6 +335,7 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
   joined.edges.erase(std::unique(joined.edges.begin(), joined.edges.end()), joined.edges.end());
   floor = {};  // its memory, for the joined graph
   NeighborhoodGraph graph = symmetric_graph(cloud, lists, joined, range.first, max_edge_ratio);
+  graph.join_count = joins.size();
   if (components != nullptr) *components = find_connected_components(graph);
   return graph;
 }

@@ -367,6 +367,7 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
   GraphComponents components = leave_out_stray_components(input, params, clean, result);
   result.params.neighbor_count = graph.neighbor_count;
   result.plane_count = static_cast<std::uint32_t>(graph.plane_count);
+  result.join_count = static_cast<std::uint32_t>(graph.join_count);
   result.mean_edge_length = mean_edge_length(graph);
   const SourceSpec source_spec = source_in_order(params.source, input, order);
   clock.done("neighborhood");

@@ -72,6 +72,7 @@ void append_params(std::string& out, const Result& report) {
   append_member(out, "outliers_left_out", report.outlier_count);
   append_member(out, "component_points_left_out", report.dropped_component_points);
   if (report.plane_count > 0) append_member(out, "planes", report.plane_count);  // planar scans
+  if (report.join_count > 0) append_member(out, "gaps_joined", report.join_count);
   // The thread count is left out on purpose: the output bytes must not depend on it.
   out += ",\"components\":[";
   for (std::size_t c = 0; c < report.components.size(); ++c) {

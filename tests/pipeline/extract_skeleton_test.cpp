@@ -239,6 +239,7 @@ TEST(ExtractSkeleton, ACloudApartAtTheFloorOrderIsJoinedWithoutRaisingN) {
   const test::SkeletonScore score = run_and_score(shape, &result);
   SCOPED_TRACE(test::format_score(score));
   EXPECT_EQ(result.params.neighbor_count, defaults.min_neighbor_count);
+  EXPECT_EQ(result.join_count, 1u);
   EXPECT_EQ(result.components.size(), 1u);
   EXPECT_EQ(count_roots(result.skeleton), 1u);
   EXPECT_EQ(score.branch_nodes, 0u);

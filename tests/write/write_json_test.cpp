@@ -40,6 +40,17 @@ TEST(WriteJson, ParamsHoldEveryParameterAndTheReport) {
   EXPECT_EQ(read_skeleton(dir.file("s.json")).size(), 3u);
 }
 
+TEST(WriteJson, GapsJoinedAppearOnlyWhereThereWereAny) {
+  const test::TempDir dir;
+  Result result = test::sample_result();
+  write_skeleton(result, dir.file("connected.json"));
+  EXPECT_EQ(test::read_bytes(dir.file("connected.json")).find("gaps_joined"), std::string::npos);
+  result.join_count = 3;
+  write_skeleton(result, dir.file("joined.json"));
+  const std::string text = test::read_bytes(dir.file("joined.json"));
+  EXPECT_NE(text.find("\"gaps_joined\":3"), std::string::npos) << text;
+}
+
 TEST(WriteJson, ResultCarriesFitAndStats) {
   const test::TempDir dir;
   Result result = test::sample_result();
