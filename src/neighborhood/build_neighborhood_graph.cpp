@@ -303,7 +303,7 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
   if (lists.row_length < static_cast<std::size_t>(range.first)) {
     lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.first));
   }
-  const ContourBridges bridges =
+  ContourBridges bridges =
       bridge_contours ? contour_bridges(cloud, lists, static_cast<std::size_t>(range.first))
                       : ContourBridges{};
   lists.index.reset();  // its memory is wanted for the graph now
@@ -328,13 +328,16 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
   }
   const std::vector<detail::Edge> joins = detail::join_components(cloud, lists, floor_components);
   if (joins.empty()) return floor_chosen();
-  ContourBridges joined = bridges;
-  joined.edges.clear();
+  // The joins are added like the contour bridges' edges, in place; the gap edges, which set
+  // the band's width, are left as they were.
+  std::vector<detail::Edge> edges;
+  edges.reserve(bridges.edges.size() + joins.size());
   std::merge(bridges.edges.begin(), bridges.edges.end(), joins.begin(), joins.end(),
-             std::back_inserter(joined.edges));
-  joined.edges.erase(std::unique(joined.edges.begin(), joined.edges.end()), joined.edges.end());
+             std::back_inserter(edges));
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  bridges.edges = std::move(edges);
   floor = {};  // its memory, for the joined graph
-  NeighborhoodGraph graph = symmetric_graph(cloud, lists, joined, range.first, max_edge_ratio);
+  NeighborhoodGraph graph = symmetric_graph(cloud, lists, bridges, range.first, max_edge_ratio);
   graph.join_count = joins.size();
   if (components != nullptr) *components = find_connected_components(graph);
   return graph;
