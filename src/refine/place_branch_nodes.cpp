@@ -210,14 +210,21 @@ std::vector<std::size_t> parent_window(const Skeleton& skeleton,
 
 /// Drops the parent nodes next to the branch node that belong to the merged zone: up to the
 /// first that lies at least `reach` before the junction along the parent's direction, near the
-/// parent's line and not inflated. Returns the first parent node kept.
+/// parent's line and not inflated, and never one farther than `zone` from the junction. Returns
+/// the first parent node kept.
 std::size_t drop_merged_parent_nodes(const Skeleton& skeleton, std::size_t branch,
                                      const std::vector<std::size_t>& chain, const Vec3& junction,
                                      const Line& parent, double parent_radius, double reach,
-                                     std::vector<bool>& keep) {
+                                     double zone, std::vector<bool>& keep) {
   std::size_t first_kept = branch;
   for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
     const SkeletonNode& node = skeleton.nodes[chain[k]];
+    // The merged zone ends where the junction could lie at the farthest (fit_junction). Where
+    // the parent's line is fitted through scraps (the rims of a tube seen from one side, split
+    // apart before the junction), no node of the real parent lies near it, and without this
+    // bound the whole parent branch went: the one-sided Y's source arm became one edge
+    // (0.344 -> 0.107 r, branch error 1.658 -> 0.588 r with it).
+    if (distance(node.position, junction) > zone) break;
     const bool clean = dot(junction - node.position, parent.direction) >= reach &&
                        distance_to_line(node.position, parent) <= kMergedOffset * parent_radius &&
                        node.radius <= kMergedRadiusRatio * parent_radius;
@@ -277,6 +284,7 @@ struct Junction {
   std::vector<ChildFit> children;
   std::vector<std::size_t> chain;   // the parent's run, nearest the branch node first
   std::vector<std::size_t> window;  // the parent's nodes its line is fitted through
+  double zone = 0.0;                // how far from the point the merged zone can reach
 };
 
 std::optional<Junction> fit_junction(const Skeleton& skeleton, const detail::SkeletonChildren& kids,
@@ -312,7 +320,8 @@ std::optional<Junction> fit_junction(const Skeleton& skeleton, const detail::Ske
     junction.parent.direction = junction.parent.direction * -1.0;
   lines.push_back(junction.parent);
   if (!meeting_point(lines, junction.point)) return std::nullopt;
-  if (distance(junction.point, skeleton.nodes[branch].position) > 2.0 * crotch + arm_radius)
+  junction.zone = 2.0 * crotch + arm_radius;
+  if (distance(junction.point, skeleton.nodes[branch].position) > junction.zone)
     return std::nullopt;
   junction.parent_radius = median_radius(skeleton, window);
   return junction;
@@ -333,7 +342,7 @@ void place_one(Skeleton& skeleton, const detail::SkeletonChildren& kids, std::si
   }
   const std::size_t first_kept =
       drop_merged_parent_nodes(skeleton, branch, junction->chain, junction->point, junction->parent,
-                               junction->parent_radius, reach, keep);
+                               junction->parent_radius, reach, junction->zone, keep);
   skeleton.nodes[branch].position = junction->point;
   if (first_kept != branch) skeleton.nodes[branch].radius = skeleton.nodes[first_kept].radius;
 }

@@ -172,6 +172,36 @@ TEST(PlaceBranchNodes, SplitShortOfTheJunctionMovesForwardOntoIt) {
   EXPECT_EQ(count_endpoints(s), 3u);
 }
 
+/// A Y of radius 1 seen from one side, whose stem's chain leaves the axis from z = -4 up to the
+/// split at z = 1.5 for scraps of the half-pipe's rims (radius 0.3, zig-zagging between
+/// x = 0.9 and x = 0.3): the stem's line is fitted through the scraps, and neither they nor any
+/// node of the real stem lie near it.
+Skeleton y_whose_stem_ends_in_rim_scraps() {
+  Skeleton s;
+  std::int32_t at = append_node(s, -1, {0, 0, -12}, 1.0);
+  at = append_run(s, at, {0, 0, -12}, {0, 0, 1}, 0.25, 32, 1.0);  // up to z = -4
+  for (int i = 1; i <= 22; ++i) at = append_node(s, at, {i % 2 ? 0.9 : 0.3, 0, -4 + 0.25 * i}, 0.3);
+  const double c = std::cos(kPi / 4);
+  for (const double side : {-1.0, 1.0}) {
+    const Vec3 direction{side * c, 0, c};
+    append_run(s, at, direction * 2.0, direction, 0.25, 24, 1.0);
+  }
+  return s;
+}
+
+TEST(PlaceBranchNodes, KeepsTheParentBeyondTheReachOfTheMergedZone) {
+  Skeleton s = y_whose_stem_ends_in_rim_scraps();
+  const Vec3 junction = place_and_find_the_junction(s);
+  // The scraps may go, but the stem's nodes farther from the junction than a merged zone
+  // reaches (2 crotch + 1 r = 3.8 r for these arms) stay: before, the whole stem was dropped
+  // and its root joined the junction by one edge.
+  std::size_t stem_nodes = 0;
+  for (const SkeletonNode& n : s.nodes) {
+    if (distance_to_z_axis(n.position) < 1e-9 && distance(n.position, junction) > 3.9) ++stem_nodes;
+  }
+  EXPECT_GE(stem_nodes, 25u) << "junction at " << describe(junction);
+}
+
 TEST(PlaceBranchNodes, CloseCascadeBecomesOneBranchNode) {
   // A three-way split seen over two levels 0.5 r apart: one branch node with three children.
   Skeleton s;
