@@ -10,6 +10,7 @@
 #include "geoskel/geodesic_field.hpp"
 #include "geoskel/level_sets.hpp"
 #include "geoskel/neighborhood_graph.hpp"
+#include "geoskel/point_cloud.hpp"
 #include "geoskel/vec3.hpp"
 
 namespace geoskel::detail {
@@ -32,10 +33,13 @@ std::vector<std::uint32_t> partition_by_shared_vertex(std::span<const Crossing> 
 
 /// Sections as components of the band of the neighborhood graph around each level: the
 /// vertices v with |d(v) - d_i| < cut_factor * (mean length of v's edges), joined by the graph
-/// edges between them; each crossing takes the component of an endpoint in the band.
+/// edges between them; each crossing takes the component of an endpoint in the band. With
+/// `split_straddling`, a section that is no ring but whose crossings fall into whole rings
+/// apart in a band 0.75 as wide is split along them (two tubes closer than the band is wide).
 /// Returns one label vector per level (dense, in order of each label's first crossing).
 std::vector<std::vector<std::uint32_t>> partition_by_graph_band(
-    const NeighborhoodGraph& graph, const GraphComponents& components, const GeodesicField& field,
-    const LevelSets& levels, double cut_factor, std::vector<std::uint32_t>& counts);
+    const PointCloud& cloud, const NeighborhoodGraph& graph, const GraphComponents& components,
+    const GeodesicField& field, const LevelSets& levels, double cut_factor, bool split_straddling,
+    std::vector<std::uint32_t>& counts);
 
 }  // namespace geoskel::detail

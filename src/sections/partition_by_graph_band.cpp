@@ -5,6 +5,12 @@
 // strip of the surface instead, which stays connected along a ring and breaks only where the
 // surface itself does (between branches). Its half-width is measured in the local edge length
 // so that sparse parts of an unevenly sampled cloud get a wider band.
+//
+// A band that wide also joins two tubes that lie closer than its width: the sibling twigs
+// beyond a narrow crotch stay one section for several levels after the level set itself has
+// split (the merged zone that branch placement later drops). Such a section is no ring; where a
+// thinner band cuts it into whole rings that lie apart, it is split along them
+// (split_straddling_sections).
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +19,8 @@
 #include "detail/parallel_buckets.hpp"
 #include "detail/union_find.hpp"
 #include "geoskel/default_init_allocator.hpp"
+#include "geoskel/sections.hpp"
+#include "sections/distinct_rings.hpp"
 #include "sections/level_partition.hpp"
 
 namespace geoskel::detail {
@@ -68,9 +76,207 @@ struct BandIndex {
   }
 };
 
+// The thinner band's half-width, as a share of the band's. On the quality suite (154 cases),
+// against no split, the mean of means went 0.0626 -> 0.0617 r at 0.5 (18 cases worse), 0.0604 r
+// at 0.65 (8 worse), 0.0604 r at 0.75 (3 worse), 0.0608 r at 0.8 (3 worse): the thinner the band,
+// the more often it cuts one ring into arcs that pass as rings.
+constexpr double kThinBandShare = 0.75;
+// A piece must hold at least this many crossings, and this share of its section's, to count
+// as a ring: a few crossings fit any circle.
+constexpr std::size_t kMinRingCrossings = 8;
+constexpr std::size_t kMinRingShare = 8;  // 1 / 8 of the section
+// Ring tests take about this many crossings of a piece (every k-th): the sections of a dense
+// cloud hold a thousand, and a circle needs far fewer. Whether a section is a ring at all is
+// asked of every section, so on fewer still. With these the split costs the 1M-point tree's
+// sections stage about 0.07 s of 0.35 s at 2 threads.
+constexpr std::size_t kMaxRingTestPoints = 256;
+constexpr std::size_t kMaxSectionTestPoints = 64;
+
+/// What split_straddling_sections needs beyond the level's band.
+struct StraddleInputs {
+  const PointCloud& cloud;
+  const GeodesicField& field;
+  const std::vector<float>& scale;
+  double thin_half_width;  // in the vertex's scale
+};
+
+/// The positions of about `most` of the level's crossings `members` (every k-th).
+std::vector<Vec3> ring_test_points(const PointCloud& cloud, const LevelSets& levels,
+                                   std::uint32_t level, const std::vector<std::uint32_t>& members,
+                                   std::size_t most = kMaxRingTestPoints) {
+  const std::size_t stride = (members.size() + most - 1) / most;
+  std::vector<Vec3> out;
+  out.reserve(members.size() / std::max<std::size_t>(stride, 1) + 1);
+  for (std::size_t k = 0; k < members.size(); k += stride)
+    out.push_back(crossing_position(cloud, levels.crossings[levels.offsets[level] + members[k]]));
+  return out;
+}
+
+/// The crossings of each section of the level, by label.
+std::vector<std::vector<std::uint32_t>> crossings_by_section(
+    const std::vector<std::uint32_t>& label, std::uint32_t count) {
+  std::vector<std::vector<std::uint32_t>> out(count);
+  for (std::uint32_t i = 0; i < label.size(); ++i) out[label[i]].push_back(i);
+  return out;
+}
+
+/// The band's vertices within the thinner half-width of the level whose band component is one
+/// of the sections `open`, joined by the graph's edges between them (band-local indices).
+UnionFind thin_band_components(std::uint32_t level, const NeighborhoodGraph& graph,
+                               const LevelSets& levels, std::span<const std::uint32_t> band,
+                               const BandIndex& index, UnionFind& band_sets,
+                               const std::vector<std::uint32_t>& section_of_set,
+                               const std::vector<bool>& open, const StraddleInputs& in,
+                               std::vector<std::uint8_t>& thin) {
+  const double value = levels.values[level];
+  thin.assign(band.size(), 0);
+  for (std::uint32_t i = 0; i < band.size(); ++i) {
+    const std::uint32_t v = band[i];
+    if (std::abs(in.field.distance[v] - value) >
+        in.thin_half_width * static_cast<double>(in.scale[v]))
+      continue;
+    const std::uint32_t section = section_of_set[band_sets.find(i)];
+    thin[i] = section != kNoVertex && open[section] ? 1 : 0;
+  }
+  UnionFind sets(band.size());
+  for (std::uint32_t i = 0; i < band.size(); ++i) {
+    if (thin[i] == 0) continue;
+    const std::uint32_t v = band[i];
+    for (std::uint32_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e) {
+      if (graph.targets[e] <= v) continue;
+      const std::int64_t j = index.find(graph.targets[e], level);
+      if (j >= 0 && thin[static_cast<std::size_t>(j)] != 0)
+        sets.unite(i, static_cast<std::uint32_t>(j));
+    }
+  }
+  return sets;
+}
+
+/// The section's crossings grouped by their thin-band component: those in pieces that are whole
+/// rings, and the rest (`loose`: in small or arc-shaped pieces, or off the thin band).
+std::vector<RingPiece> ring_pieces(std::uint32_t level, const LevelSets& levels,
+                                   const std::vector<std::uint32_t>& section,
+                                   const BandIndex& index, const std::vector<std::uint8_t>& thin,
+                                   UnionFind& sets, const StraddleInputs& in,
+                                   std::vector<std::uint32_t>& loose) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> keyed;  // (thin component, crossing)
+  for (std::uint32_t i : section) {
+    const Crossing& c = levels.crossings[levels.offsets[level] + i];
+    std::int64_t j = index.find(c.lower, level);
+    if (j < 0 || thin[static_cast<std::size_t>(j)] == 0) j = index.find(c.upper, level);
+    if (j >= 0 && thin[static_cast<std::size_t>(j)] != 0) {
+      keyed.emplace_back(sets.find(static_cast<std::uint32_t>(j)), i);
+    } else {
+      loose.push_back(i);
+    }
+  }
+  std::sort(keyed.begin(), keyed.end());
+  const std::size_t min_crossings = std::max(kMinRingCrossings, section.size() / kMinRingShare);
+  std::vector<RingPiece> pieces;
+  for (std::size_t k = 0; k < keyed.size();) {
+    RingPiece piece;
+    const std::uint32_t component = keyed[k].first;
+    for (; k < keyed.size() && keyed[k].first == component; ++k)
+      piece.crossings.push_back(keyed[k].second);
+    if (piece.crossings.size() >= min_crossings) {
+      piece.points = ring_test_points(in.cloud, levels, level, piece.crossings);
+      piece.circle = circle_through(piece.points);
+      if (is_whole_ring(piece.points, piece.circle)) {
+        pieces.push_back(std::move(piece));
+        continue;
+      }
+    }
+    loose.insert(loose.end(), piece.crossings.begin(), piece.crossings.end());
+  }
+  return pieces;
+}
+
+bool all_apart(const std::vector<RingPiece>& pieces) {
+  for (std::size_t a = 0; a < pieces.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (!rings_apart(pieces[a], pieces[b])) return false;
+    }
+  }
+  return true;
+}
+
+/// Relabels a section's crossings by its ring pieces (the first keeps the section's label, the
+/// others take new ones); a loose crossing joins the piece whose circle it lies nearest.
+void relabel_by_pieces(std::uint32_t level, const LevelSets& levels, std::uint32_t section_label,
+                       const std::vector<RingPiece>& pieces,
+                       const std::vector<std::uint32_t>& loose, const PointCloud& cloud,
+                       std::vector<std::uint32_t>& label, std::uint32_t& count) {
+  std::vector<std::uint32_t> piece_label(pieces.size(), section_label);
+  for (std::size_t k = 1; k < pieces.size(); ++k) piece_label[k] = count++;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    for (std::uint32_t i : pieces[k].crossings) label[i] = piece_label[k];
+  }
+  for (std::uint32_t i : loose) {
+    const Vec3 p = crossing_position(cloud, levels.crossings[levels.offsets[level] + i]);
+    std::size_t nearest = 0;
+    double nearest_gap = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      const double gap = std::abs(distance(p, pieces[k].circle.centre) - pieces[k].circle.radius);
+      if (gap < nearest_gap) {
+        nearest_gap = gap;
+        nearest = k;
+      }
+    }
+    label[i] = piece_label[nearest];
+  }
+}
+
+/// Splits the level's sections that are no ring but whose crossings fall, in the thinner band,
+/// into whole rings that lie apart. `band_sets` are the band's components and `section_of_set`
+/// the section of each component's root (kNoVertex where no crossing took it). Returns whether
+/// any section was split.
+bool split_straddling_sections(std::uint32_t level, const NeighborhoodGraph& graph,
+                               const LevelSets& levels, std::span<const std::uint32_t> band,
+                               const BandIndex& index, UnionFind& band_sets,
+                               const std::vector<std::uint32_t>& section_of_set,
+                               const StraddleInputs& in, std::vector<std::uint32_t>& label,
+                               std::uint32_t& count) {
+  const std::vector<std::vector<std::uint32_t>> sections = crossings_by_section(label, count);
+  std::vector<bool> open(count, false);
+  bool any_open = false;
+  for (std::uint32_t s = 0; s < count; ++s) {
+    if (sections[s].size() < 2 * kMinRingCrossings) continue;
+    const std::vector<Vec3> points =
+        ring_test_points(in.cloud, levels, level, sections[s], kMaxSectionTestPoints);
+    open[s] = !circle_through(points).fitted;
+    any_open = any_open || open[s];
+  }
+  if (!any_open) return false;
+  std::vector<std::uint8_t> thin;
+  UnionFind sets = thin_band_components(level, graph, levels, band, index, band_sets,
+                                        section_of_set, open, in, thin);
+  bool split = false;
+  for (std::uint32_t s = 0; s < open.size(); ++s) {
+    if (!open[s]) continue;
+    std::vector<std::uint32_t> loose;
+    const std::vector<RingPiece> pieces =
+        ring_pieces(level, levels, sections[s], index, thin, sets, in, loose);
+    if (pieces.size() < 2 || !all_apart(pieces)) continue;
+    relabel_by_pieces(level, levels, s, pieces, loose, in.cloud, label, count);
+    split = true;
+  }
+  return split;
+}
+
+/// Makes the labels dense in crossing order; `slots` bounds the labels.
+void make_dense(std::vector<std::uint32_t>& label, std::size_t slots, std::uint32_t& count) {
+  std::vector<std::uint32_t> dense(slots, kNoVertex);
+  count = 0;
+  for (std::uint32_t& l : label) {
+    if (dense[l] == kNoVertex) dense[l] = count++;
+    l = dense[l];
+  }
+}
+
 std::vector<std::uint32_t> label_level(std::uint32_t level, const NeighborhoodGraph& graph,
                                        const LevelSets& levels, const BandMembers& bands,
-                                       BandIndex& index, std::uint32_t& count) {
+                                       BandIndex& index, const StraddleInputs* straddle,
+                                       std::uint32_t& count) {
   const std::uint32_t* first = bands.vertices.data() + bands.offsets[level];
   const auto band_size =
       static_cast<std::uint32_t>(bands.offsets[level + 1] - bands.offsets[level]);
@@ -103,15 +309,21 @@ std::vector<std::uint32_t> label_level(std::uint32_t level, const NeighborhoodGr
     if (dense[l] == kNoVertex) dense[l] = count++;
     l = dense[l];
   }
+  if (straddle == nullptr) return label;
+  if (split_straddling_sections(level, graph, levels, {first, band_size}, index, sets, dense,
+                                *straddle, label, count))
+    make_dense(label, count, count);
   return label;
 }
 
 }  // namespace
 
 std::vector<std::vector<std::uint32_t>> partition_by_graph_band(
-    const NeighborhoodGraph& graph, const GraphComponents& components, const GeodesicField& field,
-    const LevelSets& levels, double cut_factor, std::vector<std::uint32_t>& counts) {
+    const PointCloud& cloud, const NeighborhoodGraph& graph, const GraphComponents& components,
+    const GeodesicField& field, const LevelSets& levels, double cut_factor, bool split_straddling,
+    std::vector<std::uint32_t>& counts) {
   const std::vector<float> scale = vertex_spacing(graph);
+  const StraddleInputs straddle{cloud, field, scale, kThinBandShare * cut_factor};
   const BandMembers bands = band_members(field, levels, components.label, scale, cut_factor);
   std::vector<std::vector<std::uint32_t>> labels(levels.level_count());
   counts.assign(levels.level_count(), 0);
@@ -122,7 +334,8 @@ std::vector<std::vector<std::uint32_t>> partition_by_graph_band(
 #pragma omp for schedule(dynamic, 4)
     for (std::int64_t l = 0; l < level_count; ++l) {
       const auto level = static_cast<std::uint32_t>(l);
-      labels[level] = label_level(level, graph, levels, bands, index, counts[level]);
+      labels[level] = label_level(level, graph, levels, bands, index,
+                                  split_straddling ? &straddle : nullptr, counts[level]);
     }
   }
   return labels;

@@ -98,7 +98,8 @@ Sections split_sections(const PointCloud& cloud, const NeighborhoodGraph& graph,
   std::vector<std::uint32_t> band_counts(levels.level_count(), 0);
   if (rule == SectionRule::kBand) {
     band_labels =
-        detail::partition_by_graph_band(graph, components, field, levels, cut_factor, band_counts);
+        detail::partition_by_graph_band(cloud, graph, components, field, levels, cut_factor,
+                                        /*split_straddling=*/true, band_counts);
   }
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::int64_t l = 0; l < level_count; ++l) {
