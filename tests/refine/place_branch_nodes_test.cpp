@@ -69,6 +69,16 @@ Vec3 place_and_find_the_junction(Skeleton& s) {
   return s.nodes[branches[0]].position;
 }
 
+/// Two arms of radius 1 from the origin at +-45 degrees in the xz plane, chained from `split`:
+/// each arm's first section past the crotch (2 r out), then the arm straight on.
+void append_arms_at_45_degrees(Skeleton& s, std::int32_t split) {
+  const double c = std::cos(kPi / 4);
+  for (const double side : {-1.0, 1.0}) {
+    const Vec3 direction{side * c, 0, c};
+    append_run(s, split, direction * 2.0, direction, 0.25, 24, 1.0);
+  }
+}
+
 /// A symmetric Y of radius 1 whose level sets (from the stem's base) split late: the stem runs
 /// up the z axis to the true junction at z = 0, merged sections go on up to the split at
 /// z = 1.5, and the arms leave the junction at +-45 degrees.
@@ -77,12 +87,7 @@ Skeleton late_split_y() {
   std::int32_t at = append_node(s, -1, {0, 0, -8}, 1.0);
   at = append_run(s, at, {0, 0, -8}, {0, 0, 1}, 0.25, 32, 1.0);  // up to the junction
   at = append_run(s, at, {0, 0, 0}, {0, 0, 1}, 0.25, 6, 1.6);    // merged rings to z = 1.5
-  const double c = std::cos(kPi / 4);
-  for (const double side : {-1.0, 1.0}) {
-    const Vec3 direction{side * c, 0, c};
-    // Each arm's first section past the crotch, then the arm straight on.
-    append_run(s, at, direction * 2.0, direction, 0.25, 24, 1.0);
-  }
+  append_arms_at_45_degrees(s, at);
   return s;
 }
 
@@ -181,11 +186,7 @@ Skeleton y_whose_stem_ends_in_rim_scraps() {
   std::int32_t at = append_node(s, -1, {0, 0, -12}, 1.0);
   at = append_run(s, at, {0, 0, -12}, {0, 0, 1}, 0.25, 32, 1.0);  // up to z = -4
   for (int i = 1; i <= 22; ++i) at = append_node(s, at, {i % 2 ? 0.9 : 0.3, 0, -4 + 0.25 * i}, 0.3);
-  const double c = std::cos(kPi / 4);
-  for (const double side : {-1.0, 1.0}) {
-    const Vec3 direction{side * c, 0, c};
-    append_run(s, at, direction * 2.0, direction, 0.25, 24, 1.0);
-  }
+  append_arms_at_45_degrees(s, at);
   return s;
 }
 

@@ -176,24 +176,33 @@ std::uint32_t first_split_level(const test::Stages& s, const std::vector<std::ui
   return static_cast<std::uint32_t>(s.levels.level_count());
 }
 
+/// The band sections at the default cut factor, with or without splitting straddling sections.
+struct BandLabels {
+  std::vector<std::vector<std::uint32_t>> labels;
+  std::vector<std::uint32_t> counts;
+};
+
+BandLabels band_labels(const test::Stages& s, bool split_straddling) {
+  BandLabels out;
+  out.labels = detail::partition_by_graph_band(s.cloud, s.graph, s.components, s.field, s.levels,
+                                               2.0, split_straddling, out.counts);
+  return out;
+}
+
 TEST(PartitionByGraphBand, SplitsASectionThatStraddlesTwoCloseArms) {
   const test::Stages& s = narrow_y();
-  std::vector<std::uint32_t> merged_counts;
-  std::vector<std::uint32_t> split_counts;
-  const auto merged = detail::partition_by_graph_band(s.cloud, s.graph, s.components, s.field,
-                                                      s.levels, 2.0, false, merged_counts);
-  const auto split = detail::partition_by_graph_band(s.cloud, s.graph, s.components, s.field,
-                                                     s.levels, 2.0, true, split_counts);
-  const std::uint32_t split_from = first_split_level(s, split_counts);
-  ASSERT_LT(split_from, first_split_level(s, merged_counts));
+  const BandLabels merged = band_labels(s, false);
+  const BandLabels split = band_labels(s, true);
+  const std::uint32_t split_from = first_split_level(s, split.counts);
+  ASSERT_LT(split_from, first_split_level(s, merged.counts));
   // The level that split earlier is one section per arm.
   const std::uint32_t l = split_from;
-  ASSERT_EQ(split_counts[l], 2u);
+  ASSERT_EQ(split.counts[l], 2u);
   const bool first_right =
       crossing_position(s.cloud, s.levels.crossings[s.levels.offsets[l]]).x > 0.0;
   for (std::uint32_t c = s.levels.offsets[l]; c < s.levels.offsets[l + 1]; ++c) {
     const bool right = crossing_position(s.cloud, s.levels.crossings[c]).x > 0.0;
-    EXPECT_EQ(split[l][c - s.levels.offsets[l]], right == first_right ? 0u : 1u)
+    EXPECT_EQ(split.labels[l][c - s.levels.offsets[l]], right == first_right ? 0u : 1u)
         << "crossing " << c;
   }
 }
@@ -201,14 +210,10 @@ TEST(PartitionByGraphBand, SplitsASectionThatStraddlesTwoCloseArms) {
 TEST(PartitionByGraphBand, LeavesTheRingsOfOneTubeWhole) {
   // Every level of a closed cylinder is one ring (or a cap's disc): nothing to split.
   const test::Stages& s = test::closed_cylinder();
-  std::vector<std::uint32_t> merged_counts;
-  std::vector<std::uint32_t> split_counts;
-  const auto merged = detail::partition_by_graph_band(s.cloud, s.graph, s.components, s.field,
-                                                      s.levels, 2.0, false, merged_counts);
-  const auto split = detail::partition_by_graph_band(s.cloud, s.graph, s.components, s.field,
-                                                     s.levels, 2.0, true, split_counts);
-  EXPECT_EQ(split_counts, merged_counts);
-  EXPECT_EQ(split, merged);
+  const BandLabels merged = band_labels(s, false);
+  const BandLabels split = band_labels(s, true);
+  EXPECT_EQ(split.counts, merged.counts);
+  EXPECT_EQ(split.labels, merged.labels);
 }
 
 }  // namespace
