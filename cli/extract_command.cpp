@@ -299,7 +299,8 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
       ->capture_default_str();
   cmd->add_option("--sections", options.sections,
                   "Split of a level set: band (graph components of the band within cut-factor "
-                  "edge lengths of the level), radius (crossings within cut-factor edge "
+                  "edge lengths of the level; one that straddles two tubes is split along a "
+                  "thinner band's rings), radius (crossings within cut-factor edge "
                   "lengths), shared-vertex (crossings on edges sharing a vertex) or paper "
                   "(2-NN graph cut at cut-factor x median 2nd-NN distance)")
       ->capture_default_str();

@@ -34,6 +34,8 @@ enum class SectionRule {
   /// Components of the band of the neighborhood graph around the level: vertices within
   /// cut_factor local edge lengths (in distance) of d_i, joined by the graph's edges. The band
   /// is a strip of the surface, connected along a ring even where the cut itself is jagged.
+  /// A section that is no ring is split where a band 0.75 as wide cuts it into whole rings
+  /// that lie apart (two tubes closer than the band is wide, beyond a narrow crotch).
   kBand,
   /// The paper's literal rule: the 2-nearest-neighbour graph of the crossings, edges longer
   /// than cut_factor times the median second-neighbour distance removed. Kept for comparison:
