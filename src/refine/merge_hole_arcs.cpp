@@ -14,7 +14,7 @@
 #include "geoskel/refine_skeleton.hpp"
 #include "refine/skeleton_children.hpp"
 #include "refine/skeleton_runs.hpp"
-#include "sections/fit_section_circle.hpp"
+#include "sections/distinct_rings.hpp"
 
 namespace geoskel {
 namespace {
@@ -77,11 +77,7 @@ double tube_radius(const Skeleton& skeleton, const detail::SkeletonChildren& kid
 /// The circle through `points` when they form one ring of about `radius` around `near`.
 detail::SectionCircle one_ring(const std::vector<Vec3>& points, Vec3 near, double radius) {
   if (points.empty()) return {};
-  Vec3 sum;
-  for (const Vec3& p : points) sum += p;
-  const Vec3 barycenter = sum / static_cast<double>(points.size());
-  detail::SectionCircle ring =
-      detail::fit_section_circle(points, barycenter, detail::median_distance(points, barycenter));
+  detail::SectionCircle ring = detail::circle_through(points);
   ring.fitted = ring.fitted && std::abs(ring.radius - radius) <= kRadiusTolerance * radius &&
                 distance(ring.centre, near) <= kMaxCentreOffset * radius;
   return ring;

@@ -1,6 +1,5 @@
 #include "sections/distinct_rings.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
@@ -27,35 +26,29 @@ double median_gap(std::span<const Vec3> points, const SectionCircle& circle) {
   return median_in_place(gaps) / circle.radius;
 }
 
+/// The points' mean.
+Vec3 barycenter_of(std::span<const Vec3> points) {
+  Vec3 sum;
+  for (const Vec3& p : points) sum += p;
+  return sum / static_cast<double>(points.size());
+}
+
 }  // namespace
 
 SectionCircle circle_through(std::span<const Vec3> points) {
   if (points.empty()) return {};
-  Vec3 sum;
-  for (const Vec3& p : points) sum += p;
-  const Vec3 barycenter = sum / static_cast<double>(points.size());
+  const Vec3 barycenter = barycenter_of(points);
   return fit_section_circle(points, barycenter, median_distance(points, barycenter));
 }
 
 bool is_whole_ring(std::span<const Vec3> points, const SectionCircle& circle) {
   if (!circle.fitted || points.size() < 3) return false;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Vec3& p : points) mean += Eigen::Vector3d(p.x, p.y, p.z);
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : points) {
-    const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - mean;
-    scatter += d * d.transpose();
-  }
-  // The ring's plane: its two widest directions.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> plane(scatter);
-  const Eigen::Vector3d u = plane.eigenvectors().col(2);
-  const Eigen::Vector3d v = plane.eigenvectors().col(1);
+  const auto [u, v] = best_fit_plane(points, barycenter_of(points));
   std::vector<double> angles;
   angles.reserve(points.size());
   for (const Vec3& p : points) {
-    const Eigen::Vector3d d(p.x - circle.centre.x, p.y - circle.centre.y, p.z - circle.centre.z);
-    angles.push_back(std::atan2(d.dot(v), d.dot(u)));
+    const Vec3 d = p - circle.centre;
+    angles.push_back(std::atan2(dot(d, v), dot(d, u)));
   }
   std::sort(angles.begin(), angles.end());
   double widest = angles.front() + 2.0 * 3.14159265358979323846 - angles.back();

@@ -34,8 +34,8 @@ constexpr double kMaxAcrossDeviation = 0.06;
 constexpr std::size_t kMinAcrossPoints = 12;
 
 /// The plane of the points' two widest directions, as two unit vectors.
-std::pair<Eigen::Vector3d, Eigen::Vector3d> best_fit_plane(std::span<const Vec3> points,
-                                                           Vec3 barycenter) {
+std::pair<Eigen::Vector3d, Eigen::Vector3d> widest_directions(std::span<const Vec3> points,
+                                                              Vec3 barycenter) {
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (const Vec3& p : points) {
     const Eigen::Vector3d d(p.x - barycenter.x, p.y - barycenter.y, p.z - barycenter.z);
@@ -77,6 +77,11 @@ SectionCircle kasa_circle(std::span<const Vec3> points, Vec3 barycenter, const E
 
 }  // namespace
 
+std::pair<Vec3, Vec3> best_fit_plane(std::span<const Vec3> points, Vec3 barycenter) {
+  const auto [u, v] = widest_directions(points, barycenter);
+  return {{u.x(), u.y(), u.z()}, {v.x(), v.y(), v.z()}};
+}
+
 double median_distance(std::span<const Vec3> points, Vec3 to) {
   std::vector<double> distances;
   distances.reserve(points.size());
@@ -87,7 +92,7 @@ double median_distance(std::span<const Vec3> points, Vec3 to) {
 SectionCircle fit_section_circle(std::span<const Vec3> points, Vec3 barycenter, double spread) {
   SectionCircle out{barycenter, spread, false};
   if (points.size() < kMinPoints || !(spread > 0.0)) return out;
-  const auto [u, v] = best_fit_plane(points, barycenter);
+  const auto [u, v] = widest_directions(points, barycenter);
   const SectionCircle circle = kasa_circle(points, barycenter, u, v);
   if (!circle.fitted) return out;
   const double radius = circle.radius;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <span>
+#include <utility>
 
 #include "geoskel/vec3.hpp"
 
@@ -11,6 +12,9 @@ struct SectionCircle {
   double radius = 0.0;  ///< median distance of the points to the centre
   bool fitted = false;  ///< false: the fit was not trusted and centre is the barycenter
 };
+
+/// The plane of the points' two widest directions about their barycenter, as two unit vectors.
+std::pair<Vec3, Vec3> best_fit_plane(std::span<const Vec3> points, Vec3 barycenter);
 
 /// The median distance of the points to `to`: the spread of a section about its barycenter that
 /// the fits below compare their radius with (0 for no points).

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 
+#include "detail/grouped_indices.hpp"
 #include "detail/parallel_buckets.hpp"
 #include "detail/union_find.hpp"
 #include "geoskel/default_init_allocator.hpp"
@@ -102,21 +103,13 @@ struct StraddleInputs {
 
 /// The positions of about `most` of the level's crossings `members` (every k-th).
 std::vector<Vec3> ring_test_points(const PointCloud& cloud, const LevelSets& levels,
-                                   std::uint32_t level, const std::vector<std::uint32_t>& members,
+                                   std::uint32_t level, std::span<const std::uint32_t> members,
                                    std::size_t most = kMaxRingTestPoints) {
   const std::size_t stride = (members.size() + most - 1) / most;
   std::vector<Vec3> out;
   out.reserve(members.size() / std::max<std::size_t>(stride, 1) + 1);
   for (std::size_t k = 0; k < members.size(); k += stride)
     out.push_back(crossing_position(cloud, levels.crossings[levels.offsets[level] + members[k]]));
-  return out;
-}
-
-/// The crossings of each section of the level, by label.
-std::vector<std::vector<std::uint32_t>> crossings_by_section(
-    const std::vector<std::uint32_t>& label, std::uint32_t count) {
-  std::vector<std::vector<std::uint32_t>> out(count);
-  for (std::uint32_t i = 0; i < label.size(); ++i) out[label[i]].push_back(i);
   return out;
 }
 
@@ -155,10 +148,9 @@ UnionFind thin_band_components(std::uint32_t level, const NeighborhoodGraph& gra
 /// The section's crossings grouped by their thin-band component: those in pieces that are whole
 /// rings, and the rest (`loose`: in small or arc-shaped pieces, or off the thin band).
 std::vector<RingPiece> ring_pieces(std::uint32_t level, const LevelSets& levels,
-                                   const std::vector<std::uint32_t>& section,
-                                   const BandIndex& index, const std::vector<std::uint8_t>& thin,
-                                   UnionFind& sets, const StraddleInputs& in,
-                                   std::vector<std::uint32_t>& loose) {
+                                   std::span<const std::uint32_t> section, const BandIndex& index,
+                                   const std::vector<std::uint8_t>& thin, UnionFind& sets,
+                                   const StraddleInputs& in, std::vector<std::uint32_t>& loose) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> keyed;  // (thin component, crossing)
   for (std::uint32_t i : section) {
     const Crossing& c = levels.crossings[levels.offsets[level] + i];
@@ -236,13 +228,14 @@ bool split_straddling_sections(std::uint32_t level, const NeighborhoodGraph& gra
                                const std::vector<std::uint32_t>& section_of_set,
                                const StraddleInputs& in, std::vector<std::uint32_t>& label,
                                std::uint32_t& count) {
-  const std::vector<std::vector<std::uint32_t>> sections = crossings_by_section(label, count);
+  const GroupedIndices sections(label.size(), count,
+                                [&label](std::size_t i) { return std::int64_t{label[i]}; });
   std::vector<bool> open(count, false);
   bool any_open = false;
   for (std::uint32_t s = 0; s < count; ++s) {
-    if (sections[s].size() < 2 * kMinRingCrossings) continue;
+    if (sections.count(s) < 2 * kMinRingCrossings) continue;
     const std::vector<Vec3> points =
-        ring_test_points(in.cloud, levels, level, sections[s], kMaxSectionTestPoints);
+        ring_test_points(in.cloud, levels, level, sections.of(s), kMaxSectionTestPoints);
     open[s] = !circle_through(points).fitted;
     any_open = any_open || open[s];
   }
@@ -255,7 +248,7 @@ bool split_straddling_sections(std::uint32_t level, const NeighborhoodGraph& gra
     if (!open[s]) continue;
     std::vector<std::uint32_t> loose;
     const std::vector<RingPiece> pieces =
-        ring_pieces(level, levels, sections[s], index, thin, sets, in, loose);
+        ring_pieces(level, levels, sections.of(s), index, thin, sets, in, loose);
     if (pieces.size() < 2 || !all_apart(pieces)) continue;
     relabel_by_pieces(level, levels, s, pieces, loose, in.cloud, label, count);
     split = true;
@@ -263,14 +256,17 @@ bool split_straddling_sections(std::uint32_t level, const NeighborhoodGraph& gra
   return split;
 }
 
-/// Makes the labels dense in crossing order; `slots` bounds the labels.
-void make_dense(std::vector<std::uint32_t>& label, std::size_t slots, std::uint32_t& count) {
+/// Makes the labels dense in crossing order (0.. in order of each label's first crossing);
+/// `slots` bounds the labels. Returns the map from old labels to new (kNoVertex where unused).
+std::vector<std::uint32_t> make_dense(std::vector<std::uint32_t>& label, std::size_t slots,
+                                      std::uint32_t& count) {
   std::vector<std::uint32_t> dense(slots, kNoVertex);
   count = 0;
   for (std::uint32_t& l : label) {
     if (dense[l] == kNoVertex) dense[l] = count++;
     l = dense[l];
   }
+  return dense;
 }
 
 std::vector<std::uint32_t> label_level(std::uint32_t level, const NeighborhoodGraph& graph,
@@ -303,12 +299,7 @@ std::vector<std::uint32_t> label_level(std::uint32_t level, const NeighborhoodGr
     if (j < 0) j = index.find(c.upper, level);
     label[i] = j >= 0 ? sets.find(static_cast<std::uint32_t>(j)) : band_size + i;
   }
-  std::vector<std::uint32_t> dense(band_size + crossing_count, kNoVertex);
-  count = 0;
-  for (std::uint32_t& l : label) {
-    if (dense[l] == kNoVertex) dense[l] = count++;
-    l = dense[l];
-  }
+  const std::vector<std::uint32_t> dense = make_dense(label, band_size + crossing_count, count);
   if (straddle == nullptr) return label;
   if (split_straddling_sections(level, graph, levels, {first, band_size}, index, sets, dense,
                                 *straddle, label, count))
