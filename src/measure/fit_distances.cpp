@@ -12,6 +12,7 @@
 #include "evaluate/segment_index.hpp"
 #include "geoskel/error.hpp"
 #include "geoskel/fit_score.hpp"
+#include "measure/fit_distances_at.hpp"
 #include "measure/usable_radii.hpp"
 
 namespace geoskel {
@@ -381,6 +382,37 @@ class TubeModel {
   std::vector<Frustum> run_capsules_;
 };
 
+/// Scores the points index_of(0), ..., index_of(count - 1) of `cloud` into `out` (indexed as the
+/// cloud); the others keep what `out` held.
+template <class IndexOf>
+void score_points(const PointCloud& cloud, const Skeleton& skeleton,
+                  std::span<const std::int32_t> near_node, std::size_t count,
+                  const IndexOf& index_of, std::vector<double>& out) {
+  if (!near_node.empty() && near_node.size() != cloud.size()) {
+    throw Error(ErrorKind::kBadParams, "fit_distances: one near node per point is needed");
+  }
+  if (skeleton.empty()) {
+    throw Error(ErrorKind::kBadGeometry, "fit_distances: the skeleton is empty");
+  }
+  const TubeModel tubes(skeleton, detail::usable_radii(skeleton, "fit_distances"));
+  const auto signed_count = static_cast<std::int64_t>(count);
+#pragma omp parallel
+  {
+    TubeModel::Search search(tubes);
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < signed_count; ++k) {
+      const std::size_t i = index_of(static_cast<std::size_t>(k));
+      const Vec3 p = cloud.points[i];
+      if (!is_finite(p)) continue;
+      const std::uint32_t seed =
+          near_node.empty() ? BoxGrid::npos : tubes.group_of_node(near_node[i]);
+      const NearestSegment nearest = search.nearest(p, k, seed);
+      if (nearest.segment == BoxGrid::npos) continue;
+      out[i] = nearest.distance.signed_distance / nearest.distance.radius;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<double> fit_distances(const PointCloud& cloud, const Skeleton& skeleton) {
@@ -389,31 +421,22 @@ std::vector<double> fit_distances(const PointCloud& cloud, const Skeleton& skele
 
 std::vector<double> fit_distances(const PointCloud& cloud, const Skeleton& skeleton,
                                   std::span<const std::int32_t> near_node) {
-  if (!near_node.empty() && near_node.size() != cloud.size()) {
-    throw Error(ErrorKind::kBadParams, "fit_distances: one near node per point is needed");
-  }
-  if (skeleton.empty()) {
-    throw Error(ErrorKind::kBadGeometry, "fit_distances: the skeleton is empty");
-  }
-  const TubeModel tubes(skeleton, detail::usable_radii(skeleton, "fit_distances"));
   std::vector<double> out(cloud.size(), std::numeric_limits<double>::quiet_NaN());
-  const auto count = static_cast<std::int64_t>(cloud.size());
-#pragma omp parallel
-  {
-    TubeModel::Search search(tubes);
-#pragma omp for schedule(static)
-    for (std::int64_t i = 0; i < count; ++i) {
-      const Vec3 p = cloud.points[static_cast<std::size_t>(i)];
-      if (!is_finite(p)) continue;
-      const std::uint32_t seed = near_node.empty()
-                                     ? BoxGrid::npos
-                                     : tubes.group_of_node(near_node[static_cast<std::size_t>(i)]);
-      const NearestSegment nearest = search.nearest(p, i, seed);
-      if (nearest.segment == BoxGrid::npos) continue;
-      out[static_cast<std::size_t>(i)] = nearest.distance.signed_distance / nearest.distance.radius;
-    }
-  }
+  score_points(
+      cloud, skeleton, near_node, cloud.size(), [](std::size_t k) { return k; }, out);
   return out;
 }
+
+namespace detail {
+
+void fit_distances_at(const PointCloud& cloud, const Skeleton& skeleton,
+                      std::span<const std::int32_t> near_node, std::span<const std::size_t> indices,
+                      std::vector<double>& out) {
+  score_points(
+      cloud, skeleton, near_node, indices.size(), [indices](std::size_t k) { return indices[k]; },
+      out);
+}
+
+}  // namespace detail
 
 }  // namespace geoskel

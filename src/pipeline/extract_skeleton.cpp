@@ -143,7 +143,13 @@ template <class T>
 std::vector<T> scatter(const std::vector<T>& values, const std::vector<std::uint32_t>& order,
                        std::size_t size, T left_out) {
   std::vector<T> out(size, left_out);
-  for (std::size_t k = 0; k < order.size(); ++k) out[order[k]] = values[k];
+  // The order holds each input index once, so no two threads write the same entry.
+  const auto signed_count = static_cast<std::int64_t>(order.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < signed_count; ++s) {
+    const auto k = static_cast<std::size_t>(s);
+    out[order[k]] = values[k];
+  }
   return out;
 }
 
