@@ -219,7 +219,8 @@ std::size_t drop_merged_parent_nodes(const Skeleton& skeleton, std::size_t branc
   std::size_t first_kept = branch;
   for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
     const SkeletonNode& node = skeleton.nodes[chain[k]];
-    // The merged zone ends where the junction could lie at the farthest (fit_junction). Where
+    // The merged zone ends at the split or where the junction could lie at the farthest
+    // (fit_junction), whichever is farther. Where
     // the parent's line is fitted through scraps (the rims of a tube seen from one side, split
     // apart before the junction), no node of the real parent lies near it, and without this
     // bound the whole parent branch went: the one-sided Y's source arm became one edge
@@ -275,6 +276,17 @@ void drop_children_behind(const Skeleton& skeleton, const detail::SkeletonChildr
   }
 }
 
+// The level sets can split later than the merged zone of the branches' own radii and angle
+// (2 crotch + r) says: at the thin twigs of a planar scan, whose contours the bridges join
+// across a plane spacing, the raw branch node of a three-way split came 1.25 beyond its
+// junction, against 1.18 for that zone. A junction up to this many such zones back is taken.
+// Measured on the quality suite against taking none beyond one zone: 4 rows better and none
+// worse, among them tree d5 s2 planar 0.372 -> 0.311 r (branch error 1.345 -> 1.030 r) and
+// tree d4 s2 planar 0.138 -> 0.092 r. Without also dropping the merged parent nodes up to the
+// split, d5 s2 planar lost a branch node (0.307 r, branch error 1.306 r). No junction of the
+// suite lay beyond two zones; the bound keeps off the meeting point of near-parallel lines.
+constexpr double kMaxLateness = 2.0;
+
 /// Where the branches of one branch node meet: the least-squares meeting point of its child
 /// branches' lines and its parent's line beyond the merged zone, with what placing it needs.
 struct Junction {
@@ -320,9 +332,11 @@ std::optional<Junction> fit_junction(const Skeleton& skeleton, const detail::Ske
     junction.parent.direction = junction.parent.direction * -1.0;
   lines.push_back(junction.parent);
   if (!meeting_point(lines, junction.point)) return std::nullopt;
-  junction.zone = 2.0 * crotch + arm_radius;
-  if (distance(junction.point, skeleton.nodes[branch].position) > junction.zone)
-    return std::nullopt;
+  const double zone = 2.0 * crotch + arm_radius;
+  const double late = distance(junction.point, skeleton.nodes[branch].position);
+  if (late > kMaxLateness * zone) return std::nullopt;
+  // Every section between the junction and the split is merged, however far the split came.
+  junction.zone = std::max(zone, late);
   junction.parent_radius = median_radius(skeleton, window);
   return junction;
 }

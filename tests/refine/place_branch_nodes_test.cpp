@@ -103,6 +103,34 @@ TEST(PlaceBranchNodes, LateSplitMovesBackToTheJunction) {
   }
 }
 
+/// A Y of thin twigs (radius 0.25, 90 degrees apart) on a stem of radius 0.35 whose level sets
+/// split much later than the twigs' own crotch: merged rings from the junction at z = 0 up to
+/// z = 1.5, beyond 2 crotch + r = 0.96 (the thin twigs of a planar scan, whose contours the
+/// bridges join across a plane spacing).
+Skeleton thin_y_split_beyond_its_crotch() {
+  Skeleton s;
+  std::int32_t at = append_node(s, -1, {0, 0, -8}, 0.35);
+  at = append_run(s, at, {0, 0, -8}, {0, 0, 1}, 0.25, 32, 0.35);  // up to the junction
+  at = append_run(s, at, {0, 0, 0}, {0, 0, 1}, 0.25, 6, 0.6);     // merged rings to z = 1.5
+  const double c = std::cos(kPi / 4);
+  for (const double side : {-1.0, 1.0}) {
+    const Vec3 direction{side * c, 0, c};
+    append_run(s, at, direction * 2.2, direction, 0.25, 24, 0.25);  // from past the split
+  }
+  return s;
+}
+
+TEST(PlaceBranchNodes, SplitFarBeyondTheCrotchStillMovesBackToTheJunction) {
+  Skeleton s = thin_y_split_beyond_its_crotch();
+  const Vec3 junction = place_and_find_the_junction(s);
+  EXPECT_LT(norm(junction), 0.1) << describe(junction);
+  for (const SkeletonNode& n : s.nodes) {
+    if (distance_to_z_axis(n.position) < 0.05 && n.position.z > 0.1) {
+      ADD_FAILURE() << "merged node left at z = " << n.position.z;
+    }
+  }
+}
+
 /// A trunk of radius 1 down the z axis from its top at z = 10 (where the source is) and a twig
 /// of radius 0.25 from the junction at z = 5, leaning 50 degrees from the trunk's upward axis.
 /// The twig is reached from the trunk's surface before the fronts get to the junction: the
