@@ -95,6 +95,21 @@ std::vector<std::int32_t> merge_hole_arcs(Skeleton& skeleton, const PointCloud& 
 std::vector<std::int32_t> extend_tips(Skeleton& skeleton, const PointCloud& cloud,
                                       std::span<const std::int32_t> vertex_node);
 
+/// Moves each node inside a chain (one parent, one child, at least 1.5 of its radii from the
+/// chain's ends) to the centre of its tube's cross-section: the circle through the cloud points
+/// within 0.15 r of the plane across the chain's direction at the node (the principal direction
+/// of the chain's nodes within 2 r), among the points of the chain's nodes within 4 r along it
+/// (and of the node that ends the chain there) and within 2.5 r of the node. Only where that
+/// circle is a clean arc: at least 24 points, their median deviation at most 12 % of its
+/// radius, its radius 0.3-3 times the node's and within 10 % of the median of the circles along
+/// the chain within 2 r (at least three), and its centre at most 1.2 r away (the radius stays).
+/// A level set cuts its tube obliquely around bends and on tubes seen from
+/// one side; the slab across the chain does not. Every node is fitted from the positions
+/// before any moved. `vertex_node` is each cloud point's node (-1 for none), as
+/// PointLabels::node in the cloud's order. Returns which nodes moved.
+std::vector<bool> center_on_cross_sections(Skeleton& skeleton, const PointCloud& cloud,
+                                           std::span<const std::int32_t> vertex_node);
+
 /// Reorders the nodes so that every parent comes before its children (breadth first from the
 /// roots, roots and children in their old order). Returns, per old node, its new index.
 std::vector<std::int32_t> order_parents_first(Skeleton& skeleton);

@@ -445,6 +445,9 @@ Result extract_skeleton(const PointCloud& input, const Params& params, const Run
   }
   // Last, on the final positions: the tips' points are those of their nodes, caps included.
   if (params.extend_tips) relabel(extend_tips(skeleton, cloud, labels.node));
+  // Then each chain node onto its tube's cross-section across the chain, now that the chains
+  // give the tubes' directions.
+  if (params.fit_circles) center_on_cross_sections(skeleton, cloud, labels.node);
   // Smoothing comes last, on the nodes' final positions: before the arc centres it kept the
   // barycenters of tubes seen from one side (tree d4 s2 one-sided with --smooth: 0.54 r).
   if (params.smooth_spacing > 0.0) relabel(smooth_skeleton(skeleton, params.smooth_spacing));
