@@ -329,7 +329,7 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
                 "where its axis ends (one radius inside the cap's pole)");
   cmd->add_flag("--no-circle-fit", options.no_circle_fit,
                 "Axis points are the sections' barycenters (the paper) instead of the centres of "
-                "fitted circles and cylinders");
+                "fitted circles and cylinders and of the tubes' cross-sections across the chains");
   cmd->add_flag("--no-contour-bridges", options.no_contour_bridges,
                 "Do not link the planes of a planar scan (CT contours) to each other, nor "
                 "contours whose points' nearest neighbours all lie along a line (scan lines)");

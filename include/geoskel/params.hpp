@@ -102,7 +102,8 @@ struct Params {
   /// Axis points by a circle fit to each section where it is trusted, instead of the
   /// barycenter (the paper), which sits 0.64 r off the axis on a ring seen from one side; and,
   /// once the sections are linked, by cylinders fitted along the chains where neighbouring fits
-  /// agree (fit_arcs_along_chains), whatever way the levels cut the tube.
+  /// agree (fit_arcs_along_chains), whatever way the levels cut the tube; last, each chain node
+  /// onto the circle of its tube's cross-section across the chain (center_on_cross_sections).
   bool fit_circles = true;
   /// Leaf branches shorter than this many radii of the node they hang from are pruned.
   /// 0 keeps every spur (the paper's raw output).
