@@ -7,7 +7,6 @@
 // that direction are a true cross-section, whatever the level sets did: its circle's centre is
 // the axis point.
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -120,18 +119,7 @@ std::optional<Vec3> chain_direction(const TreeView& tree, std::size_t node, doub
     }
   }
   if (near.size() < kMinTangentNodes) return std::nullopt;
-  Vec3 mean{0, 0, 0};
-  for (const Vec3& p : near) mean = mean + p;
-  mean = mean / static_cast<double>(near.size());
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : near) {
-    const Eigen::Vector3d d(p.x - mean.x, p.y - mean.y, p.z - mean.z);
-    scatter += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
-  if (!(solver.eigenvalues()(2) > 0.0)) return std::nullopt;
-  const Eigen::Vector3d axis = solver.eigenvectors().col(2);
-  return Vec3{axis.x(), axis.y(), axis.z()};
+  return detail::principal_direction(near);
 }
 
 /// The nodes whose points the slab may hold: along the chain each way up to `reach` of curve,

@@ -11,7 +11,6 @@
 
 #include "sections/fit_arcs_along_chains.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -131,22 +130,10 @@ std::optional<Vec3> chain_tangent(std::size_t s, const Sections& sections, const
   const std::vector<std::size_t> around =
       chain_within(s, chains, sections, kTangentSteps, kTangentSpan * sections.sections[s].radius);
   if (around.size() < 3) return std::nullopt;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const std::size_t t : around) {
-    const Vec3 c = sections.sections[t].centroid;
-    mean += Eigen::Vector3d(c.x, c.y, c.z);
-  }
-  mean /= static_cast<double>(around.size());
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const std::size_t t : around) {
-    const Vec3 c = sections.sections[t].centroid;
-    const Eigen::Vector3d d = Eigen::Vector3d(c.x, c.y, c.z) - mean;
-    scatter += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
-  if (!(solver.eigenvalues()(2) > 0.0)) return std::nullopt;
-  const Eigen::Vector3d axis = solver.eigenvectors().col(2);
-  return Vec3{axis.x(), axis.y(), axis.z()};
+  std::vector<Vec3> centroids;
+  centroids.reserve(around.size());
+  for (const std::size_t t : around) centroids.push_back(sections.sections[t].centroid);
+  return principal_direction(centroids);
 }
 
 /// Every k-th crossing of a section, about `limit` at most.

@@ -82,6 +82,22 @@ std::pair<Vec3, Vec3> best_fit_plane(std::span<const Vec3> points, Vec3 barycent
   return {{u.x(), u.y(), u.z()}, {v.x(), v.y(), v.z()}};
 }
 
+std::optional<Vec3> principal_direction(std::span<const Vec3> points) {
+  if (points.empty()) return std::nullopt;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Vec3& p : points) mean += Eigen::Vector3d(p.x, p.y, p.z);
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - mean;
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  if (!(solver.eigenvalues()(2) > 0.0)) return std::nullopt;
+  const Eigen::Vector3d axis = solver.eigenvectors().col(2);
+  return Vec3{axis.x(), axis.y(), axis.z()};
+}
+
 double median_distance(std::span<const Vec3> points, Vec3 to) {
   std::vector<double> distances;
   distances.reserve(points.size());

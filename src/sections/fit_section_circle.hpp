@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <utility>
 
@@ -15,6 +16,10 @@ struct SectionCircle {
 
 /// The plane of the points' two widest directions about their barycenter, as two unit vectors.
 std::pair<Vec3, Vec3> best_fit_plane(std::span<const Vec3> points, Vec3 barycenter);
+
+/// The unit vector along the points' widest spread about their mean (either sign); nothing
+/// where they do not spread at all.
+std::optional<Vec3> principal_direction(std::span<const Vec3> points);
 
 /// The median distance of the points to `to`: the spread of a section about its barycenter that
 /// the fits below compare their radius with (0 for no points).
