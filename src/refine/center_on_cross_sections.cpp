@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -39,8 +38,8 @@ constexpr int kMaxTangentSteps = 64;
 // (the ring is within a radius of the axis, and the node within kMaxMove of it).
 constexpr double kPointChainReach = 4.0;
 constexpr double kPointReach = 2.5;
-// Of a node's points, every k-th, about this many at most: a dense cloud's slab holds
-// thousands of points, far more than a circle needs.
+// Of a node's points, every k-th, k its point count over this (rounded down): a dense cloud's
+// slab holds thousands of points, far more than a circle needs.
 constexpr std::size_t kMaxPointsPerNode = 64;
 // The slab's half-thickness, in radii, and the fewest points it must hold.
 constexpr double kSlabHalfWidth = 0.15;
@@ -60,7 +59,7 @@ constexpr double kRadiusAgreement = 0.1;
 constexpr double kAgreementReach = 2.0;
 constexpr std::size_t kMinAgreeing = 3;
 
-/// The tree around the nodes: children lists and each node's points.
+/// The skeleton's tree: children lists and the positions before any node moved.
 struct TreeView {
   const Skeleton& skeleton;
   const detail::SkeletonChildren& kids;
@@ -105,17 +104,14 @@ std::optional<Vec3> chain_direction(const TreeView& tree, std::size_t node, doub
   const Vec3 at = tree.position[node];
   const double reach = kTangentReach * radius;
   std::vector<Vec3> near{at};
-  using Step = std::function<std::int64_t(std::size_t)>;
-  const Step up = [&tree](std::size_t n) { return tree.chain_up(n); };
-  const Step down = [&tree](std::size_t n) { return tree.chain_down(n); };
-  for (const Step& step : {up, down}) {
-    std::int64_t next = step(node);
+  for (const bool upwards : {true, false}) {
+    std::int64_t next = upwards ? tree.chain_up(node) : tree.chain_down(node);
     for (int k = 0; k < kMaxTangentSteps && next >= 0; ++k) {
-      const Vec3 p = tree.position[static_cast<std::size_t>(next)];
-      const double d = distance(p, at);
+      const auto n = static_cast<std::size_t>(next);
+      const double d = distance(tree.position[n], at);
       if (d > kTangentWalkStop * reach) break;
-      if (d <= reach) near.push_back(p);
-      next = step(static_cast<std::size_t>(next));
+      if (d <= reach) near.push_back(tree.position[n]);
+      next = upwards ? tree.chain_up(n) : tree.chain_down(n);
     }
   }
   if (near.size() < kMinTangentNodes) return std::nullopt;
