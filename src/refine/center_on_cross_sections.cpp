@@ -30,13 +30,16 @@ constexpr double kEndReach = 1.5;
 // the axis, and their arc length runs out after a few of them), and at least this many nodes.
 constexpr double kTangentReach = 2.0;
 constexpr std::size_t kMinTangentNodes = 5;
-// The walk along the chain stops past this many tangent reaches, or this many steps.
+// The walk along the chain stops past this many tangent reaches; any walk by distance along a
+// chain stops after this many steps.
 constexpr double kTangentWalkStop = 1.5;
-constexpr int kMaxTangentSteps = 64;
+constexpr int kMaxChainSteps = 64;
 // The points come from the nodes within this many radii along the chain (an oblique section's
 // points belong to nodes up to a few radii away) and lie within this many radii of the node
 // (the ring is within a radius of the axis, and the node within kMaxMove of it).
 constexpr double kPointChainReach = 4.0;
+// The source walk also settles kEndReach, so it must reach at least that far.
+static_assert(kPointChainReach >= kEndReach);
 constexpr double kPointReach = 2.5;
 // Of a node's points, every k-th, k its point count over this (rounded down): a dense cloud's
 // slab holds thousands of points, far more than a circle needs.
@@ -77,26 +80,23 @@ struct TreeView {
   }
 };
 
-/// Whether the chain through `node` runs on for at least `reach` both ways: up to the branch
-/// node or root above it, down to the tip or branch node below.
-bool far_from_chain_ends(const TreeView& tree, std::size_t node, double reach) {
-  double up = 0.0;
-  std::size_t at = node;
-  while (up < reach && tree.up(at) >= 0) {
-    const auto parent = static_cast<std::size_t>(tree.up(at));
-    up += distance(tree.position[at], tree.position[parent]);
-    if (tree.kids.count(parent) != 1) break;
-    at = parent;
+/// Calls visit(n, d) for the chain's nodes n each way from `node` (up through chain nodes,
+/// down through only children), d their distance from it, until one lies farther than `stop`
+/// or kMaxChainSteps were taken.
+template <class Visit>
+void for_each_chain_node_near(const TreeView& tree, std::size_t node, double stop,
+                              const Visit& visit) {
+  const Vec3 at = tree.position[node];
+  for (const bool upwards : {true, false}) {
+    std::int64_t next = upwards ? tree.chain_up(node) : tree.chain_down(node);
+    for (int k = 0; k < kMaxChainSteps && next >= 0; ++k) {
+      const auto n = static_cast<std::size_t>(next);
+      const double d = distance(tree.position[n], at);
+      if (d > stop) break;
+      visit(n, d);
+      next = upwards ? tree.chain_up(n) : tree.chain_down(n);
+    }
   }
-  if (up < reach) return false;
-  double down = 0.0;
-  at = node;
-  while (down < reach && tree.chain_down(at) >= 0) {
-    const auto child = static_cast<std::size_t>(tree.chain_down(at));
-    down += distance(tree.position[at], tree.position[child]);
-    at = child;
-  }
-  return down >= reach;
 }
 
 /// The chain's direction at `node` (kTangentReach), nothing where too few nodes give it.
@@ -104,42 +104,42 @@ std::optional<Vec3> chain_direction(const TreeView& tree, std::size_t node, doub
   const Vec3 at = tree.position[node];
   const double reach = kTangentReach * radius;
   std::vector<Vec3> near{at};
-  for (const bool upwards : {true, false}) {
-    std::int64_t next = upwards ? tree.chain_up(node) : tree.chain_down(node);
-    for (int k = 0; k < kMaxTangentSteps && next >= 0; ++k) {
-      const auto n = static_cast<std::size_t>(next);
-      const double d = distance(tree.position[n], at);
-      if (d > kTangentWalkStop * reach) break;
-      if (d <= reach) near.push_back(tree.position[n]);
-      next = upwards ? tree.chain_up(n) : tree.chain_down(n);
-    }
-  }
+  for_each_chain_node_near(tree, node, kTangentWalkStop * reach, [&](std::size_t n, double d) {
+    if (d <= reach) near.push_back(tree.position[n]);
+  });
   if (near.size() < kMinTangentNodes) return std::nullopt;
   return detail::principal_direction(near);
 }
+
+/// How far a chain runs on from a node, each way, along its curve: to its end, or past the
+/// reach asked for.
+struct ChainArcs {
+  double up = 0.0;
+  double down = 0.0;
+};
 
 /// The nodes whose points the slab may hold: along the chain each way up to `reach` of curve,
 /// and the node where the chain ends if that comes first (a branch node holds the merged rings
 /// of its branches' first stretch once placing them dropped those nodes). Not the other
 /// branches of a junction: a twig leaving a trunk runs through the trunk's slabs nearby.
-void chain_sources(const TreeView& tree, std::size_t node, double reach,
-                   std::vector<std::size_t>& out) {
+ChainArcs chain_sources(const TreeView& tree, std::size_t node, double reach,
+                        std::vector<std::size_t>& out) {
   out.assign(1, node);
-  double up = 0.0;
-  for (std::size_t at = node; up <= reach && tree.up(at) >= 0;) {
+  ChainArcs arcs;
+  for (std::size_t at = node; arcs.up <= reach && tree.up(at) >= 0;) {
     const auto parent = static_cast<std::size_t>(tree.up(at));
-    up += distance(tree.position[at], tree.position[parent]);
+    arcs.up += distance(tree.position[at], tree.position[parent]);
     out.push_back(parent);
     if (tree.kids.count(parent) != 1) break;
     at = parent;
   }
-  double down = 0.0;
-  for (std::size_t at = node; down <= reach && tree.kids.count(at) == 1;) {
+  for (std::size_t at = node; arcs.down <= reach && tree.kids.count(at) == 1;) {
     const std::size_t child = tree.kids.of(at)[0];
-    down += distance(tree.position[at], tree.position[child]);
+    arcs.down += distance(tree.position[at], tree.position[child]);
     out.push_back(child);
     at = child;
   }
+  return arcs;
 }
 
 /// |distance from the axis through the circle's centre - its radius| of each point.
@@ -211,18 +211,11 @@ std::vector<bool> agree_along_chains(
     for (std::int64_t s = 0; s < signed_count; ++s) {
       const auto node = static_cast<std::size_t>(s);
       if (!circle[node]) continue;
-      const Vec3 at = tree.position[node];
       const double reach = kAgreementReach * tree.skeleton.nodes[node].radius;
       radii.assign(1, circle[node]->radius);
-      for (const bool upwards : {true, false}) {
-        std::int64_t next = upwards ? tree.chain_up(node) : tree.chain_down(node);
-        for (int k = 0; k < kMaxTangentSteps && next >= 0; ++k) {
-          const auto n = static_cast<std::size_t>(next);
-          if (distance(tree.position[n], at) > reach) break;
-          if (circle[n]) radii.push_back(circle[n]->radius);
-          next = upwards ? tree.chain_up(n) : tree.chain_down(n);
-        }
-      }
+      for_each_chain_node_near(tree, node, reach, [&](std::size_t n, double /*distance*/) {
+        if (circle[n]) radii.push_back(circle[n]->radius);
+      });
       if (radii.size() < kMinAgreeing) continue;
       const double median = detail::median_in_place(radii);
       agrees[node] = std::abs(circle[node]->radius - median) <= kRadiusAgreement * median;
@@ -257,12 +250,13 @@ std::vector<bool> center_on_cross_sections(Skeleton& skeleton, const PointCloud&
       const auto node = static_cast<std::size_t>(s);
       const double radius = skeleton.nodes[node].radius;
       if (tree.up(node) < 0 || kids.count(node) != 1 || !(radius > 0.0)) continue;
-      if (!far_from_chain_ends(tree, node, kEndReach * radius)) continue;
+      // The walk that lists the point sources also says how far the chain runs on each way.
+      const ChainArcs arcs = chain_sources(tree, node, kPointChainReach * radius, sources);
+      if (std::min(arcs.up, arcs.down) < kEndReach * radius) continue;
       const std::optional<Vec3> axis = chain_direction(tree, node, radius);
       if (!axis) continue;
       const Vec3 at = position[node];
       slab.clear();
-      chain_sources(tree, node, kPointChainReach * radius, sources);
       for (const std::size_t source : sources) {
         const Ball& ball = balls[source];
         const Vec3 to = ball.centre - at;

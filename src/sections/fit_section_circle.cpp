@@ -33,15 +33,21 @@ constexpr double kMaxAcrossRadiusOverSpread = 3.0;
 constexpr double kMaxAcrossDeviation = 0.06;
 constexpr std::size_t kMinAcrossPoints = 12;
 
+/// The eigen-decomposition of the points' scatter about `centre` (eigenvalues ascending).
+Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> scatter_about(std::span<const Vec3> points,
+                                                             Vec3 centre) {
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points) {
+    const Eigen::Vector3d d(p.x - centre.x, p.y - centre.y, p.z - centre.z);
+    scatter += d * d.transpose();
+  }
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter);
+}
+
 /// The plane of the points' two widest directions, as two unit vectors.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> widest_directions(std::span<const Vec3> points,
                                                               Vec3 barycenter) {
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : points) {
-    const Eigen::Vector3d d(p.x - barycenter.x, p.y - barycenter.y, p.z - barycenter.z);
-    scatter += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> plane(scatter);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> plane = scatter_about(points, barycenter);
   return {plane.eigenvectors().col(2), plane.eigenvectors().col(1)};
 }
 
@@ -84,15 +90,10 @@ std::pair<Vec3, Vec3> best_fit_plane(std::span<const Vec3> points, Vec3 barycent
 
 std::optional<Vec3> principal_direction(std::span<const Vec3> points) {
   if (points.empty()) return std::nullopt;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Vec3& p : points) mean += Eigen::Vector3d(p.x, p.y, p.z);
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : points) {
-    const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.z) - mean;
-    scatter += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  Vec3 sum{0, 0, 0};
+  for (const Vec3& p : points) sum = sum + p;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver =
+      scatter_about(points, sum / static_cast<double>(points.size()));
   if (!(solver.eigenvalues()(2) > 0.0)) return std::nullopt;
   const Eigen::Vector3d axis = solver.eigenvectors().col(2);
   return Vec3{axis.x(), axis.y(), axis.z()};
