@@ -61,10 +61,16 @@ struct NeighborhoodGraph {
 /// geodesic distance runs around each contour instead of along the shape. A bridge must reach
 /// the neighbouring contour: none from the last contour of a tube to a branch beside it.
 /// Bridges are never cut by max_edge_ratio (they are long by construction).
+///
+/// With twig_neighbor_count > 0 (and the automatic n), a cloud that is no planar scan and
+/// where more than 2 % of the points see their min_neighbor_count nearest along a line gets
+/// n = twig_neighbor_count instead: its twigs are lines of points a point or two across (tree
+/// scans), and the floor's neighbours reach across to the next twig.
 NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
                                            int min_neighbor_count, int max_neighbor_count,
                                            double max_edge_ratio = 0.0,
-                                           bool bridge_contours = false);
+                                           bool bridge_contours = false,
+                                           int twig_neighbor_count = 0);
 
 /// Mean length of the graph's edges (0 for a graph without edges).
 double mean_edge_length(const NeighborhoodGraph& graph);

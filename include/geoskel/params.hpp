@@ -72,6 +72,11 @@ struct Params {
   /// own value for planar scans) gives one section per ring on synthetic tubes from 3k to 300k
   /// points (see README, "Choosing n").
   int min_neighbor_count = 10;
+  /// With the automatic n: n for a cloud whose twigs are lines of points, a point or two
+  /// across (more than 2 % of its points see their min_neighbor_count nearest along a line, and
+  /// it is no planar scan): tree scans, where those neighbours reach across to the next twig.
+  /// 0 keeps min_neighbor_count everywhere; the tree preset sets 5 (see README, "Presets").
+  int twig_neighbor_count = 0;
   /// With the automatic n, how many nearest neighbours of each point are searched for the
   /// edges that join the graph's parts; parts farther apart than that stay apart.
   int max_neighbor_count = 24;

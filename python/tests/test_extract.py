@@ -85,6 +85,7 @@ def test_paper_keyword_applies_the_method_as_published(cylinder):
 def test_preset_keyword_applies_first_and_keywords_win(cylinder):
     params = geoskel.extract(cylinder, preset="tree").params
     assert params["source"] == "lowest-z" and params["max_edge_ratio"] == 1.5
+    assert params["twig_neighbor_count"] == 5
     params = geoskel.extract(cylinder, preset="scan", min_neighbor_count=11).params
     assert params["min_neighbor_count"] == 11
     assert geoskel.extract(cylinder, preset="vessel").params["keep_loops"] is True

@@ -14,6 +14,7 @@
 #include "neighborhood/bridge_edges.hpp"
 #include "neighborhood/join_components.hpp"
 #include "neighborhood/nearest_neighbor_lists.hpp"
+#include "neighborhood/share_along_lines.hpp"
 #include "neighborhood/slice_stack.hpp"
 
 namespace geoskel {
@@ -238,9 +239,10 @@ NeighborhoodGraph symmetric_graph(const PointCloud& cloud,
 /// found at the smallest order tried: a contour point is one whose nearest few neighbours lie
 /// along a line, and they do at every order until n reaches the next contour.
 ContourBridges contour_bridges(const PointCloud& cloud, const detail::NearestNeighborLists& lists,
+                               const std::optional<detail::SliceStack>& stack,
                                std::size_t smallest_order) {
   ContourBridges out;
-  if (const std::optional<detail::SliceStack> stack = detail::find_slice_stack(cloud, lists)) {
+  if (stack) {
     detail::SliceBridges bridges = detail::find_slice_bridges(cloud, lists, *stack);
     std::merge(bridges.between_planes.begin(), bridges.between_planes.end(),
                bridges.within_planes.begin(), bridges.within_planes.end(),
@@ -253,6 +255,27 @@ ContourBridges contour_bridges(const PointCloud& cloud, const detail::NearestNei
   out.edges = detail::find_bridge_edges(cloud, lists, smallest_order);
   out.gap_edges = out.edges;
   return out;
+}
+
+// Above this share of points whose nearest neighbours run along a line, a cloud is taken for
+// one whose twigs are lines of points (share_along_lines). Measured at n = 10: every cloud of
+// the synthetic suite 0.57 % at most (surfaces sampled uniformly), the meshes of shared/data
+// 0.7 % at most but the horse's 2-5 % (rings of vertices); the TreePointCloud scans 6-40 % (but
+// the 677-point tree_large_0 res_50, 1.3 %), the TLS trees 5.8-7.6 %.
+constexpr double kTwigLineShare = 0.02;
+
+/// The automatic n: the floor, or twig_neighbor_count where the cloud's twigs are lines of
+/// points (more than kTwigLineShare of them see their floor-many nearest along a line) and it
+/// is no planar scan (whose contours are lines by construction). There the floor's neighbours
+/// reach across to the next twig: on the TreePointCloud scans (ground truth), n = 5 took the
+/// tree preset's mean of means 2.85 -> 1.95 r (27 of 28 rows more coverage), on aRchi's TLS
+/// tree the reference's coverage 66 -> 80 %.
+int automatic_order(const PointCloud& cloud, const detail::NearestNeighborLists& lists,
+                    const std::optional<detail::SliceStack>& stack, int floor,
+                    int twig_neighbor_count) {
+  if (twig_neighbor_count <= 0 || twig_neighbor_count >= floor || stack) return floor;
+  const double share = detail::share_along_lines(cloud, lists, static_cast<std::size_t>(floor));
+  return share > kTwigLineShare ? twig_neighbor_count : floor;
 }
 
 }  // namespace
@@ -295,16 +318,22 @@ std::size_t first_query_size(std::size_t count, int neighbor_count, int min_neig
 NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, NearestNeighborLists lists,
                                                 int neighbor_count, int min_neighbor_count,
                                                 int max_neighbor_count, double max_edge_ratio,
-                                                bool bridge_contours, GraphComponents* components) {
+                                                bool bridge_contours, GraphComponents* components,
+                                                int twig_neighbor_count) {
   const std::size_t count = cloud.size();
-  const OrderRange range =
-      order_range(count, neighbor_count, min_neighbor_count, max_neighbor_count);
+  OrderRange range = order_range(count, neighbor_count, min_neighbor_count, max_neighbor_count);
   // Only a cloud apart at n pays for a query at the cap (below); the others ask for n only.
   if (lists.row_length < static_cast<std::size_t>(range.first)) {
     lists = find_nearest_neighbors(cloud, static_cast<std::size_t>(range.first));
   }
+  const bool twig_order_wanted = neighbor_count == 0 && twig_neighbor_count > 0;
+  const std::optional<SliceStack> stack = bridge_contours || twig_order_wanted
+                                              ? find_slice_stack(cloud, lists)
+                                              : std::optional<SliceStack>{};
+  if (twig_order_wanted)
+    range.first = automatic_order(cloud, lists, stack, range.first, twig_neighbor_count);
   ContourBridges bridges =
-      bridge_contours ? contour_bridges(cloud, lists, static_cast<std::size_t>(range.first))
+      bridge_contours ? contour_bridges(cloud, lists, stack, static_cast<std::size_t>(range.first))
                       : ContourBridges{};
   lists.index.reset();  // its memory is wanted for the graph now
   if (neighbor_count > 0)
@@ -347,12 +376,13 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
 
 NeighborhoodGraph build_neighborhood_graph(const PointCloud& cloud, int neighbor_count,
                                            int min_neighbor_count, int max_neighbor_count,
-                                           double max_edge_ratio, bool bridge_contours) {
+                                           double max_edge_ratio, bool bridge_contours,
+                                           int twig_neighbor_count) {
   const std::size_t first = detail::first_query_size(cloud.size(), neighbor_count,
                                                      min_neighbor_count, max_neighbor_count);
-  return detail::build_neighborhood_graph_from(cloud, detail::find_nearest_neighbors(cloud, first),
-                                               neighbor_count, min_neighbor_count,
-                                               max_neighbor_count, max_edge_ratio, bridge_contours);
+  return detail::build_neighborhood_graph_from(
+      cloud, detail::find_nearest_neighbors(cloud, first), neighbor_count, min_neighbor_count,
+      max_neighbor_count, max_edge_ratio, bridge_contours, nullptr, twig_neighbor_count);
 }
 
 std::vector<float> vertex_mean_edge_length(const NeighborhoodGraph& graph) {

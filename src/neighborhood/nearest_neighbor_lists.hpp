@@ -57,6 +57,7 @@ NeighborhoodGraph build_neighborhood_graph_from(const PointCloud& cloud, Nearest
                                                 int neighbor_count, int min_neighbor_count,
                                                 int max_neighbor_count, double max_edge_ratio,
                                                 bool bridge_contours,
-                                                GraphComponents* components = nullptr);
+                                                GraphComponents* components = nullptr,
+                                                int twig_neighbor_count = 0);
 
 }  // namespace geoskel::detail

@@ -179,7 +179,8 @@ void build_graph(CleanGraph& clean, const Params& params, detail::NearestNeighbo
   clean.components = {};
   clean.graph = detail::build_neighborhood_graph_from(
       clean.cloud, std::move(lists), params.neighbor_count, params.min_neighbor_count,
-      params.max_neighbor_count, params.max_edge_ratio, params.bridge_contours, &clean.components);
+      params.max_neighbor_count, params.max_edge_ratio, params.bridge_contours, &clean.components,
+      params.twig_neighbor_count);
 }
 
 /// build_graph from a query of its own, as build_neighborhood_graph makes.

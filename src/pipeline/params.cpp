@@ -111,6 +111,7 @@ std::string to_string(SectionRule rule) {
 void apply_paper_method(Params& params) {
   params.section_rule = SectionRule::kPaper;
   params.min_neighbor_count = 5;
+  params.twig_neighbor_count = 0;
   params.spur_length = 0.0;
   params.cap_radius_ratio = 0.0;
   params.place_branch_nodes = false;
@@ -131,6 +132,8 @@ void validate(const Params& p) {
     fail("--max-neighbors must be between 1 and 256");
   if (p.min_neighbor_count < 1 || p.min_neighbor_count > p.max_neighbor_count)
     fail("--min-neighbors must be between 1 and --max-neighbors");
+  if (p.twig_neighbor_count < 0 || p.twig_neighbor_count > p.max_neighbor_count)
+    fail("--twig-neighbors must be 0 (off) or between 1 and --max-neighbors");
   if (p.level_count < 0 || p.level_count > 1000000)
     fail("--levels must be 0 (automatic) or between 1 and 1000000");
   if (!(p.alpha >= 0.0 && p.alpha < p.beta && p.beta <= 1.0))

@@ -16,7 +16,7 @@ struct PresetEntry {
 };
 
 constexpr PresetEntry kPresets[] = {
-    {Preset::kTree, "tree", "--source lowest-z --max-edge-ratio 1.5"},
+    {Preset::kTree, "tree", "--source lowest-z --max-edge-ratio 1.5 --twig-neighbors 5"},
     {Preset::kVessel, "vessel", "--keep-loops"},
     {Preset::kScan, "scan", "--min-neighbors 12"},
 };
@@ -58,6 +58,12 @@ void apply_preset(Params& params, Preset preset) {
       // of the trunk: a tighter cut keeps the graph from bridging them (aRchi Tree_1 from its
       // base: 1.524 -> 1.487 r, coverage 60.9 -> 64.5 %; neutral on the synthetic trees).
       params.max_edge_ratio = 1.5;
+      // A scanned tree's twigs are often lines of points, a point or two across, where the
+      // automatic n's ten nearest reach across to the next twig; the paper's n = 5 there
+      // (on the TreePointCloud scans against their ground truth: mean of means 2.85 -> 1.95 r,
+      // 27 of 28 rows more coverage; aRchi Tree_1 1.456 -> 1.333 r, coverage 66 -> 80 %). A
+      // tree sampled as surfaces (the suite's) keeps n = 10 (see build_neighborhood_graph).
+      params.twig_neighbor_count = 5;
       return;
     case Preset::kVessel:
       // Vessels rejoin (the circle of Willis, collaterals, fistulas): keep the loop.

@@ -36,6 +36,7 @@ std::string describe_params(const Params& params) {
   field("min_component_points", params.min_component_points);
   // Only when on: files written with the default keep the bytes they always had.
   if (params.keep_loops) out += " keep_loops=true";
+  if (params.twig_neighbor_count > 0) field("twig_neighbor_count", params.twig_neighbor_count);
   // No thread count: the output bytes must not depend on it.
   return out;
 }

@@ -69,6 +69,8 @@ void append_params(std::string& out, const Result& report) {
   append_member(out, "outlier_global_ratio", params.outliers.global_ratio);
   append_member(out, "min_component_points", params.min_component_points);
   if (params.keep_loops) out += ",\"keep_loops\":true";  // only when on: default bytes unchanged
+  if (params.twig_neighbor_count > 0)                    // likewise
+    append_member(out, "twig_neighbor_count", params.twig_neighbor_count);
   append_member(out, "outliers_left_out", report.outlier_count);
   append_member(out, "component_points_left_out", report.dropped_component_points);
   if (report.plane_count > 0) append_member(out, "planes", report.plane_count);  // planar scans

@@ -44,6 +44,8 @@ TEST_F(ExtractPreset, EachPresetSetsItsOptions) {
   const std::string tree = params_of("--preset tree");
   EXPECT_TRUE(has(tree, "\"source\":\"lowest-z\"")) << tree;
   EXPECT_TRUE(has(tree, "\"max_edge_ratio\":1.5")) << tree;
+  EXPECT_TRUE(has(tree, "\"twig_neighbor_count\":5")) << tree;
+  EXPECT_FALSE(has(params_of(""), "twig_neighbor_count"));  // off by default: bytes unchanged
   const std::string scan = params_of("--preset scan");
   EXPECT_TRUE(has(scan, "\"min_neighbor_count\":12")) << scan;
   EXPECT_TRUE(has(scan, "\"source\":\"auto\"")) << scan;
