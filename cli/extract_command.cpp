@@ -284,10 +284,12 @@ CLI::App* add_extract_command(CLI::App& app, ExtractOptions& options) {
       ->capture_default_str();
   cmd->add_option("--min-neighbors", p.min_neighbor_count, "The automatic n")
       ->capture_default_str();
-  cmd->add_option("--twig-neighbors", p.twig_neighbor_count,
-                  "With the automatic n: n for a cloud whose twigs are lines of points (over 2 % "
-                  "of its points see their --min-neighbors nearest along a line; no planar "
-                  "scan), where those reach across to the next twig; 0 = off (--preset tree: 5)")
+  cmd->add_option(
+         "--twig-neighbors", p.twig_neighbor_count,
+         "With the automatic n: n for a cloud whose twigs are lines of points (over 2 % "
+         "of its points see their --min-neighbors nearest along a line; no planar "
+         "scan), where those reach across to the next twig; 0 = off; only a smaller n takes effect "
+         "(--preset tree: 5)")
       ->capture_default_str();
   cmd->add_option("--max-neighbors", p.max_neighbor_count,
                   "With the automatic n: how many nearest neighbours are searched for the edges "

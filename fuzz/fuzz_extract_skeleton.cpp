@@ -32,6 +32,7 @@ geoskel::Params decode_params(const std::uint8_t* b, std::size_t point_count) {
   p.compute_fit = (b[6] & 8) != 0;
   p.drop_hole_tips = (b[6] & 32) != 0;
   p.extend_tips = (b[6] & 64) != 0;
+  p.twig_neighbor_count = (b[6] & 128) != 0 ? 2 + b[7] % 8 : 0;
   p.max_edge_ratio = (b[6] & 16) != 0 ? 0.0 : 1.5 + 3.0 * unit(b[7]);
   p.spur_length = 4.0 * unit(b[8]);
   p.cap_radius_ratio = unit(b[9]);

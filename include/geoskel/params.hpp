@@ -75,7 +75,8 @@ struct Params {
   /// With the automatic n: n for a cloud whose twigs are lines of points, a point or two
   /// across (more than 2 % of its points see their min_neighbor_count nearest along a line, and
   /// it is no planar scan): tree scans, where those neighbours reach across to the next twig.
-  /// 0 keeps min_neighbor_count everywhere; the tree preset sets 5 (see README, "Presets").
+  /// 0 keeps min_neighbor_count everywhere, and so does a value not below it; the tree preset
+  /// sets 5 (see README, "Choosing n").
   int twig_neighbor_count = 0;
   /// With the automatic n, how many nearest neighbours of each point are searched for the
   /// edges that join the graph's parts; parts farther apart than that stay apart.
