@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "detail/median.hpp"
+#include "detail/scatter_matrix.hpp"
 #include "sections/fit_section_circle.hpp"
 
 namespace geoskel::detail {
@@ -36,12 +37,7 @@ constexpr std::size_t kMinAcrossPoints = 12;
 /// The eigen-decomposition of the points' scatter about `centre` (eigenvalues ascending).
 Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> scatter_about(std::span<const Vec3> points,
                                                              Vec3 centre) {
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : points) {
-    const Eigen::Vector3d d(p.x - centre.x, p.y - centre.y, p.z - centre.z);
-    scatter += d * d.transpose();
-  }
-  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter);
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter_matrix(points, centre));
 }
 
 /// The plane of the points' two widest directions, as two unit vectors.
