@@ -142,19 +142,6 @@ ChainArcs chain_sources(const TreeView& tree, std::size_t node, double reach,
   return arcs;
 }
 
-/// |distance from the axis through the circle's centre - its radius| of each point.
-std::vector<double> ring_deviations(const std::vector<Vec3>& points,
-                                    const detail::SectionCircle& circle, Vec3 axis) {
-  std::vector<double> deviations;
-  deviations.reserve(points.size());
-  for (const Vec3& p : points) {
-    const Vec3 d = p - circle.centre;
-    const Vec3 across = d - axis * dot(d, axis);
-    deviations.push_back(std::abs(norm(across) - circle.radius));
-  }
-  return deviations;
-}
-
 std::optional<detail::SectionCircle> cross_section(const std::vector<Vec3>& slab, Vec3 at,
                                                    Vec3 axis, double radius) {
   if (slab.size() < kMinSlabPoints) return std::nullopt;
@@ -162,8 +149,7 @@ std::optional<detail::SectionCircle> cross_section(const std::vector<Vec3>& slab
   if (!circle.fitted || circle.radius < kMinRadiusRatio * radius ||
       circle.radius > kMaxRadiusRatio * radius || distance(circle.centre, at) > kMaxMove * radius)
     return std::nullopt;
-  std::vector<double> deviations = ring_deviations(slab, circle, axis);
-  if (detail::median_in_place(deviations) > kMaxMedianDeviation * circle.radius)
+  if (detail::median_deviation_across(slab, circle, axis) > kMaxMedianDeviation * circle.radius)
     return std::nullopt;
   return circle;
 }

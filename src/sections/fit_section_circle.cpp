@@ -130,19 +130,26 @@ SectionCircle fit_circle_across(std::span<const Vec3> points, Vec3 barycenter, d
                                 Vec3 axis) {
   SectionCircle out{barycenter, spread, false};
   if (points.size() < kMinAcrossPoints || !(spread > 0.0)) return out;
-  const auto [u, v] = plane_normal_to(axis);
-  const SectionCircle circle = kasa_circle(points, barycenter, u, v);
+  const SectionCircle circle = circle_across(points, barycenter, axis);
   if (!circle.fitted || circle.radius > kMaxAcrossRadiusOverSpread * spread ||
       distance(circle.centre, barycenter) > circle.radius)
     return out;
+  if (median_deviation_across(points, circle, axis) > kMaxAcrossDeviation * circle.radius)
+    return out;
+  return circle;
+}
+
+double median_deviation_across(std::span<const Vec3> points, const SectionCircle& circle,
+                               Vec3 axis) {
+  if (points.empty()) return 0.0;
+  const auto [u, v] = plane_normal_to(axis);
   std::vector<double> deviations;
   deviations.reserve(points.size());
   for (const Vec3& p : points) {
     const Eigen::Vector3d d(p.x - circle.centre.x, p.y - circle.centre.y, p.z - circle.centre.z);
     deviations.push_back(std::abs(std::hypot(d.dot(u), d.dot(v)) - circle.radius));
   }
-  if (median_in_place(deviations) > kMaxAcrossDeviation * circle.radius) return out;
-  return circle;
+  return median_in_place(deviations);
 }
 
 }  // namespace geoskel::detail

@@ -39,4 +39,10 @@ SectionCircle circle_across(std::span<const Vec3> points, Vec3 barycenter, Vec3 
 SectionCircle fit_circle_across(std::span<const Vec3> points, Vec3 barycenter, double spread,
                                 Vec3 axis);
 
+/// The median distance of the points from the circle, seen along `axis` (each point's distance
+/// from the line through the centre along `axis`, less the radius, in absolute value); 0 for
+/// no points.
+double median_deviation_across(std::span<const Vec3> points, const SectionCircle& circle,
+                               Vec3 axis);
+
 }  // namespace geoskel::detail
